@@ -3,6 +3,7 @@
     python experiments/benchmark_optimizer.py                 # full: 5 problems x 5 seeds, 200 evaluations
     python experiments/benchmark_optimizer.py --quick         # 1 seed, 60 evaluations (smoke)
     python experiments/benchmark_optimizer.py --scaling-only  # cycle time at n = 100, 300, 1000
+    python experiments/benchmark_optimizer.py --jobs 2        # runs in 2 worker processes
 
 Metric: hypervolume of the feasible non-dominated set of all true evaluations so far, divided by
 the hypervolume of the true front (shipped in surrogate_mdo/optimizer/data/), at the problem's
@@ -18,13 +19,14 @@ import argparse
 import json
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from surrogate_mdo.optimizer import LHSBaseline, NSGA2Baseline, SurrogateNSGA2, hypervolume, optimize
-from surrogate_mdo.optimizer.algorithms import SurrogateNSGA2 as _S, latin_hypercube
+from surrogate_mdo.optimizer.algorithms import latin_hypercube
 from surrogate_mdo.optimizer.benchmarks import BENCHMARKS, reference_front
 from surrogate_mdo.optimizer.hv import feasible_mask
 
@@ -32,11 +34,19 @@ METHODS = {
     "surrogate": lambda: SurrogateNSGA2(),
     "nsga2": lambda: NSGA2Baseline(pop_size=20, n_offsprings=10),
     "lhs": lambda: LHSBaseline(),
-    # ablation: the simpler infill rule, diversity on the predicted-mean front, no uncertainty
-    "surrogate_spread": lambda: SurrogateNSGA2(infill="spread", beta=0.0),
+    # ablations, one change each against the default
+    "surrogate_spread": lambda: SurrogateNSGA2(infill="spread"),  # diversity only, no hypervolume gain
+    "surrogate_fixed_radius": lambda: SurrogateNSGA2(adaptive_radius=False),  # trust region of fixed size
+    "surrogate_no_trust_region": lambda: SurrogateNSGA2(trust_radius=None),  # search the whole box
 }
-ABLATION_PROBLEMS = ("zdt3", "c2dtlz2")
+ABLATIONS = ("surrogate_spread", "surrogate_fixed_radius", "surrogate_no_trust_region")
 TARGETS = {"zdt1": 0.95, "zdt3": 0.90, "dtlz2": 0.85, "c2dtlz2": 0.80}
+
+
+def _one_thread():
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
 
 
 def hv_curve(res, ref, hv_true, checkpoints) -> list[float]:
@@ -136,16 +146,14 @@ def scaling(out: Path, sizes=(100, 300, 1000), seed=0) -> pd.DataFrame:
         X = latin_hypercube(n, p.n_var, rng)
         F, G = p.outputs(X)
         seen = Evaluated(X=X, F=F, G=G, status=np.full(n, "ok", dtype=object), cycle=np.ones(n, dtype=int))
-        alg = _S()
+        alg = SurrogateNSGA2()
         alg.start(p, seed)
-        for label, warm in (("cold (2 restarts)", None), ("warm start", "previous")):
-            if warm == "previous":
-                warm = cold.hyperparameters
+        warm = None  # cold first; the warm start then begins from the cold fit's hyperparameters
+        for label in ("cold (2 restarts)", "warm start"):
             t0 = time.perf_counter()
             prop = alg.propose(cycle=1, q=10, seen=seen, rng=np.random.default_rng(seed + 1), warm=warm)
             total = time.perf_counter() - t0
-            if warm is None:
-                cold = prop
+            warm = prop.hyperparameters
             rows.append({"n_train": n, "start": label, "fit_s": prop.fit_time_s, "search_s": prop.search_time_s,
                          "select_s": prop.select_time_s, "cycle_s": total})
             print(rows[-1], flush=True)
@@ -165,6 +173,7 @@ def main(argv=None) -> int:
     ap.add_argument("--scaling-only", action="store_true")
     ap.add_argument("--summarise-only", action="store_true", help="table and plot from runs.csv, no new runs")
     ap.add_argument("--quick", action="store_true", help="1 seed, 60 evaluations, no scaling")
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes for the runs (one BLAS thread each)")
     ap.add_argument("--out", default="results/benchmark_optimizer")
     args = ap.parse_args(argv)
     if args.quick:
@@ -185,16 +194,23 @@ def main(argv=None) -> int:
         for s in range(args.seeds):
             plan += [(p, m, s) for p in args.problems for m in args.methods]
             if not args.no_ablation:
-                plan += [(p, "surrogate_spread", s) for p in args.problems if p in ABLATION_PROBLEMS]
-        for p, m, s in plan:
-            if args.summarise_only or (
-                (done.problem == p) & (done.method == m) & (done.seed == s) & (done.budget == args.budget)
-            ).any():
-                continue
-            row = run_one(p, m, s, args.budget, 10, out / "archives")
-            print(f"{p:8s} {m:17s} seed {s}: HV/HV* = {row['final_hv_norm']:.3f}  wall {row['wall_time_s']:.1f} s",
-                  flush=True)
+                plan += [(p, m, s) for p in args.problems for m in ABLATIONS]
+        plan = [(p, m, s) for p, m, s in plan if not args.summarise_only and not (
+            (done.problem == p) & (done.method == m) & (done.seed == s) & (done.budget == args.budget)).any()]
+
+        def record(row):
+            print(f"{row['problem']:8s} {row['method']:26s} seed {row['seed']}: HV/HV* = {row['final_hv_norm']:.3f}"
+                  f"  wall {row['wall_time_s']:.1f} s", flush=True)
             pd.DataFrame([row]).to_csv(runs_csv, mode="a", header=not runs_csv.exists(), index=False)
+
+        if args.jobs > 1:
+            with ProcessPoolExecutor(args.jobs, initializer=_one_thread) as pool:
+                futures = [pool.submit(run_one, p, m, s, args.budget, 10, out / "archives") for p, m, s in plan]
+                for f in as_completed(futures):
+                    record(f.result())
+        else:
+            for p, m, s in plan:
+                record(run_one(p, m, s, args.budget, 10, out / "archives"))
         runs = pd.read_csv(runs_csv)
         runs = runs[runs.budget == args.budget]
         table = summarise(runs, out)

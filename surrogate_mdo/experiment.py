@@ -35,10 +35,13 @@ class OptimizerSettings:
     generations: int = param(100, lo=1, hi=100_000, doc="NSGA-II generations per cycle on the surrogates")
     infill: str = param("hvi_lcb", choices=("hvi_lcb", "spread"),
                         doc="infill criterion (see surrogate_mdo.optimizer.infill)")
-    beta: float = param(1.0, lo=0.0, hi=10.0, doc="weight of the GP standard deviation in the "
-                                                   "optimistic bound")
+    beta: float = param(0.0, lo=0.0, hi=10.0, doc="weight of the GP standard deviation in the "
+                                                   "bound mu - beta*sigma (0: predicted mean)")
+    trust_radius: float = param(0.15, lo=0.0, hi=1.0, doc="initial half-width of the trust region "
+                                "around the true non-dominated designs, unit cube; 0 searches the whole box")
     gp_restarts: int = param(2, lo=0, hi=100, doc="random restarts of the GP hyperparameter fit")
-    max_fit_points: int = param(300, lo=10, hi=100_000, doc="largest GP training set")
+    max_fit_points: int = param(200, lo=10, hi=100_000, doc="largest training set of the GP "
+                                "hyperparameter fit (the GPs are conditioned on all points)")
 
 
 @dataclass(frozen=True)
@@ -80,7 +83,7 @@ class Experiment:
             return LHSBaseline()
         return SurrogateNSGA2(n_initial=o.n_initial or None, batch_size=o.batch_size,
                               pop_size=o.pop_size, generations=o.generations, infill=o.infill,
-                              beta=o.beta, gp_restarts=o.gp_restarts,
+                              beta=o.beta, trust_radius=o.trust_radius or None, gp_restarts=o.gp_restarts,
                               max_fit_points=o.max_fit_points)
 
     def problem(self):

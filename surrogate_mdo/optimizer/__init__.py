@@ -9,10 +9,13 @@ This package knows nothing of rockets: it optimizes any pymoo ``Problem`` with o
     res.pareto_F, res.history
 
 Algorithm (``SurrogateNSGA2``): an optimised Latin hypercube of n0 = 2(d+1) true evaluations;
-then per cycle one GP per objective and constraint (``surrogate``), NSGA-II on their predictions,
-and q = ``batch_size`` infill points chosen by greedy hypervolume improvement of the optimistic
-bound mu - beta*sigma with a duplicate-distance rule (``infill``), until ``budget`` true
-evaluations are spent. Baselines on the same evaluation and archive path: ``NSGA2Baseline``
+then per cycle one GP per objective and constraint (``surrogate``), NSGA-II on their predictions
+inside a trust region around the true non-dominated designs, and q = ``batch_size`` infill
+points chosen by greedy hypervolume improvement of the predicted mean with a duplicate-distance
+rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius
+doubles for each recent batch the GPs predicted accurately and halves for each they did not
+(``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers rather
+than trusted from the GPs' own standard deviations. Baselines on the same evaluation and archive path: ``NSGA2Baseline``
 (plain NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
 
 Conventions a problem follows

@@ -58,50 +58,69 @@ def default_n_initial(n_var: int) -> int:
 
 
 class _SurrogateProblem(Problem):
-    """The surrogate predictions as a pymoo problem: optimistic objectives; constraint means;
-    the failure model as one more constraint; and a trust constraint, relative_sd <= max_relative_sd.
+    """The surrogate predictions as a pymoo problem: objectives mu - beta*sigma; constraint means;
+    the failure model as one more constraint; a trust constraint, relative_sd <= max_relative_sd;
+    and, with centres, the trust region: unit-cube L-infinity distance to the nearest centre
+    <= radius.
 
-    The trust constraint matters: far from the data each GP reverts to its mean, and independent
+    The trust constraints matter: far from the data each GP reverts to its mean, and independent
     GPs that all revert predict a design that is average in every objective at once, which on
-    a front of conflicting objectives dominates nearly everything. Unbounded, the search chases
-    such phantoms into unsampled corners of the box (seen on DTLZ2); bounded, the optimistic bound
-    still rewards uncertainty, within the region the GPs know something about, which grows as
-    points arrive."""
+    a front of conflicting objectives dominates nearly everything. A GP that has not yet seen an
+    input matter also gives it a long length scale, so its predictions drift, with small sd, to the
+    bounds of that input. Unbounded, the search chases such phantoms into unsampled corners of the
+    box (seen on DTLZ2, where infill landed farther from the optimum than random designs)."""
 
-    def __init__(self, surrogates: SurrogateSet, n_obj: int, n_constr: int, beta: float, max_relative_sd: float):
+    def __init__(self, surrogates: SurrogateSet, n_obj: int, n_constr: int, beta: float, max_relative_sd: float,
+                 centres: np.ndarray | None = None, radius: float | None = None):
         self.s, self.beta, self.m, self.max_rel = surrogates, beta, n_obj, max_relative_sd
+        self.centres, self.radius = centres, radius
         super().__init__(n_var=len(surrogates.xl), n_obj=n_obj,
-                         n_ieq_constr=n_constr + int(surrogates.has_failure_model) + 1,
+                         n_ieq_constr=n_constr + int(surrogates.has_failure_model) + 1 + int(centres is not None),
                          xl=surrogates.xl, xu=surrogates.xu)
 
     def _evaluate(self, X, out, *args, **kwargs):
         pred = self.s.predict(X)
         out["F"] = pred.mu[:, : self.m] - self.beta * pred.sd[:, : self.m]
-        out["G"] = np.column_stack(_surrogate_constraints(pred, self.m, self.max_rel))
+        cols = [pred.mu[:, self.m:]]
+        if pred.fail is not None:
+            cols.append(pred.fail[:, None])
+        cols.append((pred.relative_sd - self.max_rel)[:, None])
+        if self.centres is not None:
+            cols.append((trust_distance(self.s.to_unit(X), self.centres) - self.radius)[:, None])
+        out["G"] = np.column_stack(cols)
 
 
-def _surrogate_constraints(pred, n_obj: int, max_relative_sd: float) -> list[np.ndarray]:
-    cols = [pred.mu[:, n_obj:]]
-    if pred.fail is not None:
-        cols.append(pred.fail[:, None])
-    cols.append((pred.relative_sd - max_relative_sd)[:, None])
-    return cols
+def trust_distance(U: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """Unit-cube L-infinity distance of each row of U to the nearest centre."""
+    return np.min(np.max(np.abs(U[:, None, :] - centres[None, :, :]), axis=2), axis=1)
 
 
 @dataclass
 class SurrogateNSGA2:
-    """GP surrogates + NSGA-II on their predictions + batch infill to the true model.
+    """GP surrogates + NSGA-II on their predictions, inside a trust region + batch infill to the
+    true model.
 
     n_initial   size of the initial Latin hypercube (None: 2(d+1))
     batch_size  true evaluations per cycle after the initial design (q)
     pop_size, generations   NSGA-II on the surrogates, per cycle
     infill      "hvi_lcb" (default) or "spread", see ``infill``
-    beta        weight of the GP standard deviation in the optimistic bound mu - beta*sigma
-    max_relative_sd  trust region of the search: largest objective sd / prior sd (see _SurrogateProblem)
+    beta        weight of the GP standard deviation in the bound mu - beta*sigma that the search
+                and the infill use (0: the predicted mean; the trust region bounds the risk instead)
+    max_relative_sd  largest objective sd / prior sd a candidate may have
+    trust_radius  half-width (unit cube, L-infinity) of the trust region around the true
+                  non-dominated designs at the start; None searches the whole box
+    adaptive_radius, radius_window, accurate_error, inaccurate_error, radius_min, radius_max
+                  the radius is doubled for each of the last ``radius_window`` batches the
+                  surrogates predicted to within ``accurate_error`` (median objective error in
+                  output standard deviations) and halved for each they missed by more than
+                  ``inaccurate_error``; see ``_radius``
     min_distance  duplicate rule, unit-cube distance / sqrt(d)
     gp_restarts   random restarts of the hyperparameter fit, made on the first surrogate cycle
                   and every ``restart_every`` cycles; the cycles between start only from the
                   previous optimum (warm start), which is where most of the cycle time went
+    gp_noise_max  upper bound of the white-noise variance, in standardised output units: the
+                  true models are deterministic, and a looser bound let the GPs explain a weak
+                  but real input effect as noise (DTLZ2's distance variables)
     max_fit_points, gp_max_iter   see ``surrogate``
     """
 
@@ -110,12 +129,20 @@ class SurrogateNSGA2:
     pop_size: int = 100
     generations: int = 100
     infill: str = "hvi_lcb"
-    beta: float = 1.0
+    beta: float = 0.0
     max_relative_sd: float = 0.5
+    trust_radius: float | None = 0.15
+    adaptive_radius: bool = True
+    radius_window: int = 4
+    accurate_error: float = 0.005
+    inaccurate_error: float = 0.05
+    radius_min: float = 0.05
+    radius_max: float = 0.5
     min_distance: float = 1e-3
     gp_restarts: int = 2
-    restart_every: int = 5
-    max_fit_points: int = 300
+    restart_every: int = 2
+    gp_noise_max: float = 1e-4
+    max_fit_points: int = 200
     gp_max_iter: int = 100
     stateful: bool = field(default=False, init=False, repr=False)
 
@@ -137,32 +164,67 @@ class SurrogateNSGA2:
         p = self.problem
         restarts = self.gp_restarts if warm is None or cycle % self.restart_every == 0 else 0
         s = SurrogateSet(p, GPSettings(restarts=restarts, max_fit_points=self.max_fit_points,
-                                       max_iter=self.gp_max_iter))
+                                       max_iter=self.gp_max_iter, noise_bounds=(1e-9, self.gp_noise_max)))
         if cycle == 0 or seen.ok.sum() < 3:
             return Proposal(X=s.from_unit(latin_hypercube(q, p.n_var, rng)))
         t0 = time.perf_counter()
-        Y = np.hstack([seen.F, seen.G])
-        theta = s.fit(seen.X, Y, seen.ok, rng, warm)
+        theta = s.fit(seen.X, np.hstack([seen.F, seen.G]), seen.ok, rng, warm)
         t1 = time.perf_counter()
-        sp = _SurrogateProblem(s, p.n_obj, p.n_ieq_constr, self.beta, self.max_relative_sd)
-        res = minimize(sp, NSGA2(pop_size=self.pop_size, sampling=self._initial_population(s, seen, rng)),
-                       ("n_gen", self.generations), seed=rng, verbose=False)
+        radius = None if self.trust_radius is None else self._radius(s, seen, cycle)
+        centres = None if radius is None else s.to_unit(self._elite(seen))
+        sp = _SurrogateProblem(s, p.n_obj, p.n_ieq_constr, self.beta, self.max_relative_sd, centres, radius)
+        start = self._initial_population(s, seen, rng, centres, radius)
+        res = minimize(sp, NSGA2(pop_size=self.pop_size, sampling=start), ("n_gen", self.generations),
+                       seed=rng, verbose=False)
         X_cand = res.pop.get("X")
         t2 = time.perf_counter()
         pred = s.predict(X_cand)
-        G_cand = np.column_stack(_surrogate_constraints(pred, p.n_obj, self.max_relative_sd))
-        U = select_infill(self.infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj], G_cand,
-                          seen.front_F(), s.to_unit(seen.X), q, self.beta, self.min_distance, rng)
+        U = select_infill(self.infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
+                          res.pop.get("G"), seen.front_F(), s.to_unit(seen.X), q, self.beta, self.min_distance, rng)
         t3 = time.perf_counter()
         return Proposal(X=s.from_unit(U), hyperparameters=theta, fit_time_s=t1 - t0,
                         search_time_s=t2 - t1, select_time_s=t3 - t2)
 
-    def _initial_population(self, s: SurrogateSet, seen: Evaluated, rng) -> np.ndarray:
-        """The true non-dominated designs (up to half the population) plus random designs."""
+    def _radius(self, s: SurrogateSet, seen: Evaluated, cycle: int) -> float:
+        """The trust radius of this cycle. A classical trust region grows where the model's
+        predictions come true and shrinks where they do not; here each of the last
+        ``radius_window`` batches is judged by the current hyperparameters conditioned on the
+        data before that batch, so the radius is a function of the archive and replays on resume.
+        Measured on the benchmark: 0.001-0.01 median error on ZDT (linear distance function, the
+        radius opens up), 0.01-0.1 on DTLZ2 (quadratic, the radius stays small)."""
+        if not self.adaptive_radius:
+            return self.trust_radius
+        steps = 0
+        for c in range(max(1, cycle - self.radius_window), cycle):
+            train, test = seen.ok & (seen.cycle < c), seen.ok & (seen.cycle == c)
+            if train.sum() < 3 or not test.any():
+                continue
+            e = float(np.median(s.objective_errors(seen.X[train], seen.F[train], seen.X[test], seen.F[test])))
+            steps += int(e < self.accurate_error) - int(e > self.inaccurate_error)
+        return float(np.clip(self.trust_radius * 2.0**steps, self.radius_min, self.radius_max))
+
+    def _elite(self, seen: Evaluated) -> np.ndarray:
+        """The true feasible non-dominated designs; without any, the least-violating successful ones."""
+        feas = seen.feasible
+        if feas.any():
+            return seen.X[feas][non_dominated(seen.F[feas])]
+        ok = seen.ok
+        cv = np.sum(np.maximum(np.nan_to_num(seen.G[ok], nan=np.inf), 0.0), axis=1)
+        return seen.X[ok][np.argsort(cv, kind="stable")[: max(1, self.batch_size // 2)]]
+
+    def _initial_population(self, s: SurrogateSet, seen: Evaluated, rng, centres, radius) -> np.ndarray:
+        """The true non-dominated designs (up to half the population), then random designs: in
+        the trust region around random centres, or in the whole box without one."""
         feas = seen.feasible
         elite = seen.X[feas][non_dominated(seen.F[feas])] if feas.any() else seen.X[:0]
         elite = elite[: self.pop_size // 2]
-        return np.vstack([elite, s.from_unit(rng.random((self.pop_size - len(elite), self.problem.n_var)))])
+        n_random, d = self.pop_size - len(elite), self.problem.n_var
+        if centres is None:
+            U = rng.random((n_random, d))
+        else:
+            around = centres[rng.integers(len(centres), size=n_random)]
+            U = np.clip(around + radius * rng.uniform(-1.0, 1.0, (n_random, d)), 0.0, 1.0)
+        return np.vstack([elite, s.from_unit(U)])
 
 
 @dataclass

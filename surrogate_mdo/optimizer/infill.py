@@ -1,20 +1,23 @@
 """Infill criteria: which q of the surrogate search's candidates go to the true model.
 
-``hvi_lcb`` (the default) — greedy hypervolume improvement of the optimistic bound.
-    Each candidate's objectives are replaced by their lower confidence bound mu - beta*sigma.
+``hvi_lcb`` (the default) — greedy hypervolume improvement of the bound mu - beta*sigma.
     Picks are made one at a time: the candidate whose bound adds the most hypervolume to the
     current true feasible front (plus the bounds already picked) is taken. Hypervolume gain
-    rewards convergence and spread along the front at once; the optimistic bound credits
-    uncertain regions (exploration); adding each pick's bound to the front before the next pick
-    makes the batch spread out rather than pile onto one optimum. A distance rule keeps every
-    pick at least ``min_distance`` (unit cube, scaled by sqrt(d)) from evaluated designs and
-    from the other picks, so the GPs never get near-duplicate training points. When no
-    candidate improves the hypervolume, the most uncertain remaining one is taken.
+    rewards convergence and spread along the front at once; adding each pick's bound to the
+    front before the next pick makes the batch spread out rather than pile onto one optimum.
+    With beta > 0 the bound is optimistic and credits uncertain regions; the default beta = 0
+    ranks by the predicted mean and leaves model uncertainty to the trust region of the
+    surrogate search (``algorithms``), which the benchmark found the better split: an
+    optimistic bound pulled picks to the box corners where the GPs were wrong with confidence.
+    A distance rule keeps every pick at least ``min_distance`` (unit cube, scaled by sqrt(d))
+    from evaluated designs and from the other picks, so the GPs never get near-duplicate
+    training points. When no candidate improves the hypervolume, the most uncertain remaining
+    one is taken.
 ``spread`` — the simpler rule of the ablation: the predicted-mean front, thinned by greedy
     max-min distance in normalised objective space from the true front and the picks; no
     uncertainty and no hypervolume.
 
-Candidates predicted infeasible (constraint means, failure model or trust constraint > 0) are used only
+Candidates predicted infeasible (constraint means, failure model or trust constraints > 0) are used only
 when no predicted-feasible candidate is left, least predicted violation first. A batch that
 cannot be filled from the candidates is completed with random designs passing the distance rule.
 """

@@ -26,10 +26,10 @@ FAILURE_KEY = "failed"
 @dataclass(frozen=True)
 class GPSettings:
     restarts: int = 2
-    max_fit_points: int = 300
+    max_fit_points: int = 200
     max_iter: int = 100
     length_scale_bounds: tuple[float, float] = (1e-2, 1e2)
-    noise_bounds: tuple[float, float] = (1e-9, 1e-1)
+    noise_bounds: tuple[float, float] = (1e-9, 1e-4)
 
 
 def _kernel(d: int, s: GPSettings):
@@ -74,6 +74,14 @@ class OutputGP:
                 gp = GaussianProcessRegressor(gp.kernel_, optimizer=None, normalize_y=False).fit(X, z)
         self.gp = gp
         return [float(t) for t in gp.kernel_.theta]
+
+    def conditioned(self, X: np.ndarray, y: np.ndarray) -> "OutputGP":
+        """The same hyperparameters and output scaling, conditioned on other data."""
+        other = OutputGP(self.d, self.settings)
+        other.mean, other.scale = self.mean, self.scale
+        other.gp = GaussianProcessRegressor(self.gp.kernel_, optimizer=None, normalize_y=False).fit(
+            X, (y - self.mean) / self.scale)
+        return other
 
     def predict(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         mu, sd = self.gp.predict(X, return_std=True)
@@ -132,6 +140,15 @@ class SurrogateSet:
             theta[FAILURE_KEY] = model.fit(U, np.where(ok, -1.0, 1.0), rng, warm.get(FAILURE_KEY))
             self.models[FAILURE_KEY] = model
         return theta
+
+    def objective_errors(self, X_train, F_train, X_test, F_test) -> np.ndarray:
+        """|prediction - truth| / output scale of each modelled objective at X_test, from the
+        fitted hyperparameters conditioned on (X_train, F_train) only: how well the model of
+        this cycle would have predicted a held-out batch."""
+        U, V = self.to_unit(X_train), self.to_unit(X_test)
+        errs = [np.abs(self.models[k].conditioned(U, F_train[:, j]).predict(V)[0] - F_test[:, j]) / self.models[k].scale
+                for j, k in enumerate(self.keys[: self.problem.n_obj]) if k in self.models]
+        return np.array(errs).T if errs else np.zeros((len(X_test), 0))
 
     def predict(self, X) -> "Prediction":
         X = np.atleast_2d(np.asarray(X, float))
