@@ -215,9 +215,7 @@ class SurrogateNSGA2:
     def _initial_population(self, s: SurrogateSet, seen: Evaluated, rng, centres, radius) -> np.ndarray:
         """The true non-dominated designs (up to half the population), then random designs: in
         the trust region around random centres, or in the whole box without one."""
-        feas = seen.feasible
-        elite = seen.X[feas][non_dominated(seen.F[feas])] if feas.any() else seen.X[:0]
-        elite = elite[: self.pop_size // 2]
+        elite = (self._elite(seen) if seen.feasible.any() else seen.X[:0])[: self.pop_size // 2]
         n_random, d = self.pop_size - len(elite), self.problem.n_var
         if centres is None:
             U = rng.random((n_random, d))
