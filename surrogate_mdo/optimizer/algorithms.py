@@ -171,9 +171,10 @@ class SurrogateNSGA2:
         theta = s.fit(seen.X, np.hstack([seen.F, seen.G]), seen.ok, rng, warm)
         t1 = time.perf_counter()
         radius = None if self.trust_radius is None else self._radius(s, seen, cycle)
-        centres = None if radius is None else s.to_unit(self._elite(seen))
+        elite = self._elite(seen)
+        centres = None if radius is None else s.to_unit(elite)
         sp = _SurrogateProblem(s, p.n_obj, p.n_ieq_constr, self.beta, self.max_relative_sd, centres, radius)
-        start = self._initial_population(s, seen, rng, centres, radius)
+        start = self._initial_population(s, seen, elite, rng, centres, radius)
         res = minimize(sp, NSGA2(pop_size=self.pop_size, sampling=start), ("n_gen", self.generations),
                        seed=rng, verbose=False)
         X_cand = res.pop.get("X")
@@ -212,10 +213,10 @@ class SurrogateNSGA2:
         cv = np.sum(np.maximum(np.nan_to_num(seen.G[ok], nan=np.inf), 0.0), axis=1)
         return seen.X[ok][np.argsort(cv, kind="stable")[: max(1, self.batch_size // 2)]]
 
-    def _initial_population(self, s: SurrogateSet, seen: Evaluated, rng, centres, radius) -> np.ndarray:
+    def _initial_population(self, s: SurrogateSet, seen: Evaluated, elite, rng, centres, radius) -> np.ndarray:
         """The true non-dominated designs (up to half the population), then random designs: in
         the trust region around random centres, or in the whole box without one."""
-        elite = (self._elite(seen) if seen.feasible.any() else seen.X[:0])[: self.pop_size // 2]
+        elite = (elite if seen.feasible.any() else seen.X[:0])[: self.pop_size // 2]
         n_random, d = self.pop_size - len(elite), self.problem.n_var
         if centres is None:
             U = rng.random((n_random, d))

@@ -38,6 +38,11 @@ def _kernel(d: int, s: GPSettings):
     ) + WhiteKernel(1e-6, s.noise_bounds)
 
 
+def _conditioned_gp(kernel, X, z) -> GaussianProcessRegressor:
+    """A GP with fixed hyperparameters conditioned on (X, z)."""
+    return GaussianProcessRegressor(kernel, optimizer=None, normalize_y=False).fit(X, z)
+
+
 class OutputGP:
     """One standardised output."""
 
@@ -71,7 +76,7 @@ class OutputGP:
                 gp.fit(X, z)
             else:
                 gp.fit(X[subset], z[subset])
-                gp = GaussianProcessRegressor(gp.kernel_, optimizer=None, normalize_y=False).fit(X, z)
+                gp = _conditioned_gp(gp.kernel_, X, z)
         self.gp = gp
         return [float(t) for t in gp.kernel_.theta]
 
@@ -79,8 +84,7 @@ class OutputGP:
         """The same hyperparameters and output scaling, conditioned on other data."""
         other = OutputGP(self.d, self.settings)
         other.mean, other.scale = self.mean, self.scale
-        other.gp = GaussianProcessRegressor(self.gp.kernel_, optimizer=None, normalize_y=False).fit(
-            X, (y - self.mean) / self.scale)
+        other.gp = _conditioned_gp(self.gp.kernel_, X, (y - self.mean) / self.scale)
         return other
 
     def predict(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
