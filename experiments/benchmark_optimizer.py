@@ -38,8 +38,11 @@ METHODS = {
     "surrogate_spread": lambda: SurrogateNSGA2(infill="spread"),  # diversity only, no hypervolume gain
     "surrogate_fixed_radius": lambda: SurrogateNSGA2(adaptive_radius=False),  # trust region of fixed size
     "surrogate_no_trust_region": lambda: SurrogateNSGA2(trust_radius=None),  # search the whole box
+    "surrogate_feasibility_first": lambda: SurrogateNSGA2(unconstrained_picks=0),  # no pick ignores the constraints
 }
-ABLATIONS = ("surrogate_spread", "surrogate_fixed_radius", "surrogate_no_trust_region")
+ABLATIONS = ("surrogate_spread", "surrogate_fixed_radius", "surrogate_no_trust_region", "surrogate_feasibility_first")
+# the same algorithm as the default on a problem without constraints, so run only where there are some
+CONSTRAINED_ONLY = {"surrogate_feasibility_first"}
 TARGETS = {"zdt1": 0.95, "zdt3": 0.90, "dtlz2": 0.85, "c2dtlz2": 0.80}
 
 
@@ -194,7 +197,8 @@ def main(argv=None) -> int:
         for s in range(args.seeds):
             plan += [(p, m, s) for p in args.problems for m in args.methods]
             if not args.no_ablation:
-                plan += [(p, m, s) for p in args.problems for m in ABLATIONS]
+                plan += [(p, m, s) for p in args.problems for m in ABLATIONS
+                         if m not in CONSTRAINED_ONLY or BENCHMARKS[p].make().n_ieq_constr]
         plan = [(p, m, s) for p, m, s in plan if not args.summarise_only and not (
             (done.problem == p) & (done.method == m) & (done.seed == s) & (done.budget == args.budget)).any()]
 

@@ -58,10 +58,10 @@ def default_n_initial(n_var: int) -> int:
 
 
 class _SurrogateProblem(Problem):
-    """The surrogate predictions as a pymoo problem: objectives mu - beta*sigma; constraint means;
-    the failure model as one more constraint; a trust constraint, relative_sd <= max_relative_sd;
-    and, with centres, the trust region: unit-cube L-infinity distance to the nearest centre
-    <= radius.
+    """The surrogate predictions as a pymoo problem: objectives mu - beta*sigma; the means of
+    the first ``n_constr`` problem constraints; the failure model as one more constraint; a trust
+    constraint, relative_sd <= max_relative_sd; and, with centres, the trust region: unit-cube
+    L-infinity distance to the nearest centre <= radius.
 
     The trust constraints matter: far from the data each GP reverts to its mean, and independent
     GPs that all revert predict a design that is average in every objective at once, which on
@@ -73,7 +73,7 @@ class _SurrogateProblem(Problem):
     def __init__(self, surrogates: SurrogateSet, n_obj: int, n_constr: int, beta: float, max_relative_sd: float,
                  centres: np.ndarray | None = None, radius: float | None = None):
         self.s, self.beta, self.m, self.max_rel = surrogates, beta, n_obj, max_relative_sd
-        self.centres, self.radius = centres, radius
+        self.centres, self.radius, self.n_problem_constr = centres, radius, n_constr
         super().__init__(n_var=len(surrogates.xl), n_obj=n_obj,
                          n_ieq_constr=n_constr + int(surrogates.has_failure_model) + 1 + int(centres is not None),
                          xl=surrogates.xl, xu=surrogates.xu)
@@ -81,7 +81,7 @@ class _SurrogateProblem(Problem):
     def _evaluate(self, X, out, *args, **kwargs):
         pred = self.s.predict(X)
         out["F"] = pred.mu[:, : self.m] - self.beta * pred.sd[:, : self.m]
-        cols = [pred.mu[:, self.m:]]
+        cols = [pred.mu[:, self.m: self.m + self.n_problem_constr]]
         if pred.fail is not None:
             cols.append(pred.fail[:, None])
         cols.append((pred.relative_sd - self.max_rel)[:, None])
@@ -122,6 +122,16 @@ class SurrogateNSGA2:
                   true models are deterministic, and a looser bound let the GPs explain a weak
                   but real input effect as noise (DTLZ2's distance variables)
     max_fit_points, gp_max_iter   see ``surrogate``
+    unconstrained_picks  of each batch on a constrained problem, this many (at most q - 1)
+                  come from a second search that ignores the problem's constraints (not the
+                  failure model), ranked by hypervolume gain against the front of all
+                  successful designs, feasible or not, inside the trust region around that
+                  front. Feasibility-first search and infill never evaluate a design the
+                  constraint GPs predict infeasible, so a wrong "infeasible" is never corrected:
+                  on C2-DTLZ2 the GP predicted the centre patch infeasible with confidence
+                  (G = 0.20 +- 0.05, truth -0.16) and every run stayed on the one patch it
+                  found first. These picks keep the objective models converging over the whole
+                  unconstrained front, on which the feasible patches lie.
     """
 
     n_initial: int | None = None
@@ -144,6 +154,7 @@ class SurrogateNSGA2:
     gp_noise_max: float = 1e-4
     max_fit_points: int = 200
     gp_max_iter: int = 100
+    unconstrained_picks: int = 3
     stateful: bool = field(default=False, init=False, repr=False)
 
     def __post_init__(self):
@@ -171,20 +182,34 @@ class SurrogateNSGA2:
         theta = s.fit(seen.X, np.hstack([seen.F, seen.G]), seen.ok, rng, warm)
         t1 = time.perf_counter()
         radius = None if self.trust_radius is None else self._radius(s, seen, cycle)
-        elite = self._elite(seen)
+        n_free = min(self.unconstrained_picks, q - 1) if p.n_ieq_constr else 0
+        searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free)]
+        if n_free:
+            F_ok = seen.F[seen.ok]
+            nd = non_dominated(F_ok)
+            searches.append((seen.X[seen.ok][nd], True, 0, F_ok[nd], n_free))
+        picks, search_s, select_s = [], 0.0, 0.0
+        for elite, seed_with_elite, n_constr, front_F, n_picks in searches:
+            t2 = time.perf_counter()
+            X_cand, G_cand = self._search(s, elite, seed_with_elite, n_constr, radius, rng)
+            t3 = time.perf_counter()
+            pred = s.predict(X_cand)
+            U_seen = np.vstack([s.to_unit(seen.X), *picks])
+            picks.append(select_infill(self.infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
+                                       G_cand, front_F, U_seen, n_picks, self.beta, self.min_distance, rng))
+            search_s, select_s = search_s + t3 - t2, select_s + time.perf_counter() - t3
+        return Proposal(X=s.from_unit(np.vstack(picks)), hyperparameters=theta, fit_time_s=t1 - t0,
+                        search_time_s=search_s, select_time_s=select_s)
+
+    def _search(self, s: SurrogateSet, elite, seed_with_elite: bool, n_constr: int, radius, rng):
+        """NSGA-II on the surrogates, with the first ``n_constr`` problem constraints, inside the
+        trust region around ``elite``; returns the final population's designs and constraints."""
         centres = None if radius is None else s.to_unit(elite)
-        sp = _SurrogateProblem(s, p.n_obj, p.n_ieq_constr, self.beta, self.max_relative_sd, centres, radius)
-        start = self._initial_population(s, seen, elite, rng, centres, radius)
+        sp = _SurrogateProblem(s, self.problem.n_obj, n_constr, self.beta, self.max_relative_sd, centres, radius)
+        start = self._initial_population(s, elite if seed_with_elite else elite[:0], rng, centres, radius)
         res = minimize(sp, NSGA2(pop_size=self.pop_size, sampling=start), ("n_gen", self.generations),
                        seed=rng, verbose=False)
-        X_cand = res.pop.get("X")
-        t2 = time.perf_counter()
-        pred = s.predict(X_cand)
-        U = select_infill(self.infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
-                          res.pop.get("G"), seen.front_F(), s.to_unit(seen.X), q, self.beta, self.min_distance, rng)
-        t3 = time.perf_counter()
-        return Proposal(X=s.from_unit(U), hyperparameters=theta, fit_time_s=t1 - t0,
-                        search_time_s=t2 - t1, select_time_s=t3 - t2)
+        return res.pop.get("X"), res.pop.get("G")
 
     def _radius(self, s: SurrogateSet, seen: Evaluated, cycle: int) -> float:
         """The trust radius of this cycle. A classical trust region grows where the model's
@@ -213,10 +238,10 @@ class SurrogateNSGA2:
         cv = np.sum(np.maximum(np.nan_to_num(seen.G[ok], nan=np.inf), 0.0), axis=1)
         return seen.X[ok][np.argsort(cv, kind="stable")[: max(1, self.batch_size // 2)]]
 
-    def _initial_population(self, s: SurrogateSet, seen: Evaluated, elite, rng, centres, radius) -> np.ndarray:
+    def _initial_population(self, s: SurrogateSet, elite, rng, centres, radius) -> np.ndarray:
         """The true non-dominated designs (up to half the population), then random designs: in
         the trust region around random centres, or in the whole box without one."""
-        elite = (elite if seen.feasible.any() else seen.X[:0])[: self.pop_size // 2]
+        elite = elite[: self.pop_size // 2]
         n_random, d = self.pop_size - len(elite), self.problem.n_var
         if centres is None:
             U = rng.random((n_random, d))

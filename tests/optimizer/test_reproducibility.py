@@ -16,8 +16,9 @@ from surrogate_mdo.optimizer.testing import Instrumented, dump_archive as _dump,
 BUDGET = 20
 
 
-def test_same_seed_same_archive_and_different_seed_differs(tmp_path):
-    p = Instrumented("zdt1", n_var=3)
+@pytest.mark.parametrize("name", ["zdt1", "c2dtlz2"])  # c2dtlz2: constrained, so two searches per cycle
+def test_same_seed_same_archive_and_different_seed_differs(tmp_path, name):
+    p = Instrumented(name, n_var=5)
     for name, seed in (("a", 3), ("b", 3), ("c", 4)):
         optimize(p, small_algorithm(), budget=BUDGET, seed=seed, archive=tmp_path / f"{name}.sqlite")
     a, b, c = (_dump(tmp_path / f"{n}.sqlite") for n in "abc")

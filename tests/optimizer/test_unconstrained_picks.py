@@ -1,0 +1,56 @@
+"""The picks of each batch that ignore the constraints: they go where the constraint model
+predicts infeasible but the unconstrained front can still improve, and leave unconstrained
+problems alone."""
+
+import numpy as np
+from pymoo.core.problem import Problem
+
+from surrogate_mdo.optimizer.algorithms import Evaluated, SurrogateNSGA2, latin_hypercube
+
+
+class _HalfFeasible(Problem):
+    """The trade-off is in x0, the other inputs have their optimum at 0.5, and only x0 <= 0.5
+    is feasible."""
+
+    def __init__(self, constrained=True, d=3):
+        super().__init__(n_var=d, n_obj=2, n_ieq_constr=int(constrained), xl=np.zeros(d), xu=np.ones(d))
+
+    def _evaluate(self, X, out, *args, **kwargs):
+        g = 1 + np.sum((X[:, 1:] - 0.5) ** 2, axis=1)
+        out["F"] = np.column_stack([g * X[:, 0], g * (1 - X[:, 0])])
+        if self.n_ieq_constr:
+            out["G"] = X[:, :1] - 0.5
+
+
+def _seen(problem) -> Evaluated:
+    """An LHS and the converged feasible half of the front, so only x0 > 0.5 can still add to it."""
+    lhs = latin_hypercube(16, problem.n_var, np.random.default_rng(0))
+    front = np.column_stack([np.linspace(0, 0.5, 12), np.full((12, problem.n_var - 1), 0.5)])
+    X = np.vstack([lhs, front])
+    out = problem.evaluate(X, return_as_dictionary=True)
+    G = out.get("G", np.zeros((len(X), 0)))
+    return Evaluated(X=X, F=out["F"], G=np.asarray(G).reshape(len(X), -1),
+                     status=np.full(len(X), "ok", dtype=object), cycle=np.r_[np.zeros(16, int), np.ones(12, int)])
+
+
+def _propose(problem, unconstrained_picks):
+    alg = SurrogateNSGA2(unconstrained_picks=unconstrained_picks, pop_size=40, generations=20,
+                         gp_restarts=0, batch_size=6, trust_radius=None)
+    alg.start(problem, 0)
+    return alg.propose(2, 6, _seen(problem), np.random.default_rng(1), None).X
+
+
+def test_unconstrained_picks_explore_beyond_the_predicted_feasible_region():
+    p = _HalfFeasible()
+    feasibility_first = _propose(p, 0)
+    mixed = _propose(p, 3)
+    assert feasibility_first.shape == mixed.shape == (6, 3)
+    assert np.all(feasibility_first[:, 0] <= 0.52)
+    # the first q - 3 picks are still the feasibility-first ones; the last 3 may leave the region
+    assert np.all(mixed[:3, 0] <= 0.52)
+    assert np.any(mixed[3:, 0] > 0.55)
+
+
+def test_unconstrained_picks_change_nothing_without_constraints():
+    p = _HalfFeasible(constrained=False)
+    assert np.array_equal(_propose(p, 0), _propose(p, 3))
