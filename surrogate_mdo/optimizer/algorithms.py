@@ -43,9 +43,13 @@ class Evaluated:
     def feasible(self) -> np.ndarray:
         return feasible_mask(self.G, self.status)
 
+    def front(self, mask: np.ndarray) -> np.ndarray:
+        """Indices of the non-dominated rows among those where ``mask`` holds."""
+        idx = np.flatnonzero(mask)
+        return idx[non_dominated(self.F[idx])] if len(idx) else idx
+
     def front_F(self) -> np.ndarray:
-        F = self.F[self.feasible]
-        return F[non_dominated(F)] if len(F) else F
+        return self.F[self.front(self.feasible)]
 
 
 def latin_hypercube(n: int, d: int, rng: np.random.Generator) -> np.ndarray:
@@ -185,9 +189,8 @@ class SurrogateNSGA2:
         n_free = min(self.unconstrained_picks, q - 1) if p.n_ieq_constr else 0
         searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free)]
         if n_free:
-            F_ok = seen.F[seen.ok]
-            nd = non_dominated(F_ok)
-            searches.append((seen.X[seen.ok][nd], True, 0, F_ok[nd], n_free))
+            nd = seen.front(seen.ok)
+            searches.append((seen.X[nd], True, 0, seen.F[nd], n_free))
         picks, search_s, select_s = [], 0.0, 0.0
         for elite, seed_with_elite, n_constr, front_F, n_picks in searches:
             t2 = time.perf_counter()
@@ -233,7 +236,7 @@ class SurrogateNSGA2:
         """The true feasible non-dominated designs; without any, the least-violating successful ones."""
         feas = seen.feasible
         if feas.any():
-            return seen.X[feas][non_dominated(seen.F[feas])]
+            return seen.X[seen.front(feas)]
         ok = seen.ok
         cv = np.sum(np.maximum(np.nan_to_num(seen.G[ok], nan=np.inf), 0.0), axis=1)
         return seen.X[ok][np.argsort(cv, kind="stable")[: max(1, self.batch_size // 2)]]

@@ -13,7 +13,7 @@ import pandas as pd
 from .algorithms import Evaluated
 from .archive import Archive, Proposal
 from .executors import make_executor
-from .hv import hypervolume, non_dominated
+from .hv import hypervolume
 
 
 def cycle_rng(seed: int, cycle: int) -> np.random.Generator:
@@ -150,8 +150,7 @@ def _result(arch: Archive, problem, seed, ref, path, wall) -> OptimizeResult:
     e = arch.evaluations(problem.n_obj, problem.n_ieq_constr)
     seen = Evaluated(X=e["X"], F=e["F"], G=e["G"], status=e["status"], cycle=e["cycle"])
     feas = seen.feasible
-    idx = np.flatnonzero(feas)
-    pareto = idx[non_dominated(seen.F[idx])] if len(idx) else idx
+    pareto = seen.front(feas)
     history = pd.DataFrame(arch.cycles())
     return OptimizeResult(X=e["X"], F=e["F"], G=e["G"], status=e["status"], error=e["error"], cycle=e["cycle"],
                           feasible=feas, pareto_index=np.sort(pareto), history=history, seed=int(seed),
