@@ -15,11 +15,11 @@ points chosen by greedy hypervolume improvement of the predicted mean with a dup
 rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius
 doubles for each recent batch the GPs predicted accurately and halves for each they did not
 (``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers rather
-than trusted from the GPs' own standard deviations. On a constrained problem 3 picks of each
-batch (``unconstrained_picks``) come from a second search that ignores the constraints and are
-ranked against the front of all successful designs, so that a region the constraint GPs wrongly
-predict infeasible still gets evaluated. Baselines on the same evaluation and archive path: ``NSGA2Baseline``
-(plain NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
+than trusted from the GPs' own standard deviations. On a constrained problem 5 picks of each
+batch (``unconstrained_picks``) come from a second search that ignores the constraints; they
+are chosen by the ``spread`` rule (``unconstrained_infill``) against the front of all successful
+designs, so that a region the constraint GPs wrongly predict infeasible still gets evaluated.
+Baselines on the same evaluation and archive path: ``NSGA2Baseline`` (plain NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
 
 Conventions a problem follows
 -----------------------------

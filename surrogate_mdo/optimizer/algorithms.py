@@ -22,7 +22,7 @@ from scipy.stats import qmc
 from .archive import Proposal
 from .hv import feasible_mask, non_dominated
 from .infill import INFILL_CRITERIA, select_infill
-from .surrogate import GPSettings, SurrogateSet
+from .surrogate import GP_TRENDS, GPSettings, SurrogateSet
 
 
 @dataclass(frozen=True)
@@ -126,16 +126,26 @@ class SurrogateNSGA2:
                   true models are deterministic, and a looser bound let the GPs explain a weak
                   but real input effect as noise (DTLZ2's distance variables)
     max_fit_points, gp_max_iter   see ``surrogate``
+    gp_trend      "none" (default) or "quadratic": add a quadratic-polynomial kernel,
+                  c * (sigma0^2 + x.x')^2, to the Matern, so that a bowl-shaped output
+                  extrapolates as one; see ``surrogate``. Not the default: on the benchmark it
+                  raised C2-DTLZ2 but lowered DTLZ2 below its target (README of the benchmark)
     unconstrained_picks  of each batch on a constrained problem, this many (at most q - 1)
                   come from a second search that ignores the problem's constraints (not the
-                  failure model), ranked by hypervolume gain against the front of all
-                  successful designs, feasible or not, inside the trust region around that
+                  failure model), inside the trust region around the front of all successful
+                  designs, feasible or not, and chosen by ``unconstrained_infill`` against that
                   front. Feasibility-first search and infill never evaluate a design the
                   constraint GPs predict infeasible, so a wrong "infeasible" is never corrected:
                   on C2-DTLZ2 the GP predicted the centre patch infeasible with confidence
                   (G = 0.20 +- 0.05, truth -0.16) and every run stayed on the one patch it
                   found first. These picks keep the objective models converging over the whole
                   unconstrained front, on which the feasible patches lie.
+    unconstrained_infill  the criterion of those picks, "spread" by default: on C2-DTLZ2 the
+                  hypervolume gain against the unconverged unconstrained front never took a
+                  design toward the centre of the (concave) front, where a design is dominated
+                  by its better-converged neighbours, and the centre patch, which alone holds
+                  0.68 of the true front's hypervolume, was never found; the max-min distance
+                  rule goes where the front has no designs yet
     """
 
     n_initial: int | None = None
@@ -158,12 +168,17 @@ class SurrogateNSGA2:
     gp_noise_max: float = 1e-4
     max_fit_points: int = 200
     gp_max_iter: int = 100
-    unconstrained_picks: int = 3
+    gp_trend: str = "none"
+    unconstrained_picks: int = 5
+    unconstrained_infill: str = "spread"
     stateful: bool = field(default=False, init=False, repr=False)
 
     def __post_init__(self):
-        if self.infill not in INFILL_CRITERIA:
-            raise ValueError(f"unknown infill criterion {self.infill!r}; choose from {INFILL_CRITERIA}")
+        for name in ("infill", "unconstrained_infill"):
+            if getattr(self, name) not in INFILL_CRITERIA:
+                raise ValueError(f"unknown {name} criterion {getattr(self, name)!r}; choose from {INFILL_CRITERIA}")
+        if self.gp_trend not in GP_TRENDS:
+            raise ValueError(f"unknown gp_trend {self.gp_trend!r}; choose from {GP_TRENDS}")
 
     def config(self) -> dict:
         return {"name": type(self).__name__, **{k: v for k, v in asdict(self).items() if k != "stateful"}}
@@ -179,7 +194,8 @@ class SurrogateNSGA2:
         p = self.problem
         restarts = self.gp_restarts if warm is None or cycle % self.restart_every == 0 else 0
         s = SurrogateSet(p, GPSettings(restarts=restarts, max_fit_points=self.max_fit_points,
-                                       max_iter=self.gp_max_iter, noise_bounds=(1e-9, self.gp_noise_max)))
+                                       max_iter=self.gp_max_iter, noise_bounds=(1e-9, self.gp_noise_max),
+                                       trend=self.gp_trend))
         if cycle == 0 or seen.ok.sum() < 3:
             return Proposal(X=s.from_unit(latin_hypercube(q, p.n_var, rng)))
         t0 = time.perf_counter()
@@ -187,18 +203,18 @@ class SurrogateNSGA2:
         t1 = time.perf_counter()
         radius = None if self.trust_radius is None else self._radius(s, seen, cycle)
         n_free = min(self.unconstrained_picks, q - 1) if p.n_ieq_constr else 0
-        searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free)]
+        searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free, self.infill)]
         if n_free:
             nd = seen.front(seen.ok)
-            searches.append((seen.X[nd], True, 0, seen.F[nd], n_free))
+            searches.append((seen.X[nd], True, 0, seen.F[nd], n_free, self.unconstrained_infill))
         picks, search_s, select_s = [], 0.0, 0.0
-        for elite, seed_with_elite, n_constr, front_F, n_picks in searches:
+        for elite, seed_with_elite, n_constr, front_F, n_picks, infill in searches:
             t2 = time.perf_counter()
             X_cand, G_cand = self._search(s, elite, seed_with_elite, n_constr, radius, rng)
             t3 = time.perf_counter()
             pred = s.predict(X_cand)
             U_seen = np.vstack([s.to_unit(seen.X), *picks])
-            picks.append(select_infill(self.infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
+            picks.append(select_infill(infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
                                        G_cand, front_F, U_seen, n_picks, self.beta, self.min_distance, rng))
             search_s, select_s = search_s + t3 - t2, select_s + time.perf_counter() - t3
         return Proposal(X=s.from_unit(np.vstack(picks)), hyperparameters=theta, fit_time_s=t1 - t0,

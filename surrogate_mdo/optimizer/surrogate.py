@@ -1,8 +1,9 @@
 """Gaussian-process surrogates: one per modelled objective and constraint, plus a failure model.
 
 Inputs are scaled to the unit cube, each output is standardised, and each GP has its own
-anisotropic Matérn-5/2 kernel times a constant, plus white noise. Hyperparameters are fitted by
-L-BFGS-B on the log marginal likelihood from the previous cycle's optimum (warm start) and from
+anisotropic Matérn-5/2 kernel times a constant, plus white noise; with ``trend="quadratic"``
+a quadratic-polynomial kernel is added, which extrapolates a bowl-shaped output as a bowl.
+Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous cycle's optimum (warm start) and from
 ``restarts`` random starts drawn from the cycle's generator. Above ``max_fit_points`` training
 points the hyperparameters are fitted on a random subset of that size and the GP is then
 conditioned on all points: the O(n^3) likelihood gradient dominates the cycle, while a few hundred
@@ -18,9 +19,10 @@ import numpy as np
 from scipy.optimize import minimize as scipy_minimize
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
-from sklearn.gaussian_process.kernels import ConstantKernel, Matern, WhiteKernel
+from sklearn.gaussian_process.kernels import ConstantKernel, DotProduct, Exponentiation, Matern, WhiteKernel
 
 FAILURE_KEY = "failed"
+GP_TRENDS = ("none", "quadratic")
 
 
 @dataclass(frozen=True)
@@ -30,12 +32,15 @@ class GPSettings:
     max_iter: int = 100
     length_scale_bounds: tuple[float, float] = (1e-2, 1e2)
     noise_bounds: tuple[float, float] = (1e-9, 1e-4)
+    trend: str = "none"
 
 
 def _kernel(d: int, s: GPSettings):
-    return ConstantKernel(1.0, (1e-2, 1e2)) * Matern(
-        length_scale=np.full(d, 0.5), length_scale_bounds=s.length_scale_bounds, nu=2.5
-    ) + WhiteKernel(1e-6, s.noise_bounds)
+    k = ConstantKernel(1.0, (1e-2, 1e2)) * Matern(
+        length_scale=np.full(d, 0.5), length_scale_bounds=s.length_scale_bounds, nu=2.5)
+    if s.trend == "quadratic":
+        k = k + ConstantKernel(0.1, (1e-4, 1e2)) * Exponentiation(DotProduct(1.0, (1e-2, 1e2)), 2)
+    return k + WhiteKernel(1e-6, s.noise_bounds)
 
 
 def _conditioned_gp(kernel, X, z) -> GaussianProcessRegressor:
@@ -60,24 +65,20 @@ class OutputGP:
         self.mean = float(np.mean(y))
         self.scale = float(np.std(y)) or 1.0
         z = (y - self.mean) / self.scale
-        kernel = _kernel(self.d, self.settings)
-        if warm_theta is not None and len(warm_theta) == len(kernel.theta):
-            kernel = kernel.clone_with_theta(np.clip(warm_theta, *kernel.bounds.T))
         restart_seed = int(rng.integers(2**31 - 1))
         subset = None
         if len(X) > self.settings.max_fit_points:
             subset = np.sort(rng.choice(len(X), self.settings.max_fit_points, replace=False))
+        fit_X, fit_z = (X, z) if subset is None else (X[subset], z[subset])
+        kernel = _kernel(self.d, self.settings)
+        if warm_theta is not None and len(warm_theta) == len(kernel.theta):
+            kernel = kernel.clone_with_theta(np.clip(warm_theta, *kernel.bounds.T))
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ConvergenceWarning)
             gp = GaussianProcessRegressor(kernel, optimizer=self._lbfgs, normalize_y=False,
                                           n_restarts_optimizer=self.settings.restarts,
-                                          random_state=restart_seed)
-            if subset is None:
-                gp.fit(X, z)
-            else:
-                gp.fit(X[subset], z[subset])
-                gp = _conditioned_gp(gp.kernel_, X, z)
-        self.gp = gp
+                                          random_state=restart_seed).fit(fit_X, fit_z)
+        self.gp = gp if subset is None else _conditioned_gp(gp.kernel_, X, z)
         return [float(t) for t in gp.kernel_.theta]
 
     def conditioned(self, X: np.ndarray, y: np.ndarray) -> "OutputGP":
@@ -94,7 +95,8 @@ class OutputGP:
     @property
     def prior_sd(self) -> float:
         """Standard deviation far from all data: the constant kernel's amplitude."""
-        return self.scale * float(np.sqrt(self.gp.kernel_.k1.k1.constant_value))
+        matern = self.gp.kernel_.k1.k1 if self.settings.trend == "quadratic" else self.gp.kernel_.k1
+        return self.scale * float(np.sqrt(matern.k1.constant_value))
 
 
 def output_keys(n_obj: int, n_constr: int) -> list[str]:
