@@ -107,14 +107,16 @@ def plot(runs: pd.DataFrame, out: Path) -> None:
     import matplotlib.pyplot as plt
 
     problems = list(dict.fromkeys(runs.problem))
+    # one colour per method across all panels: some methods run only on constrained problems
+    colour = {m: plt.cm.tab10(i % 10) for i, m in enumerate(sorted(set(runs.method)))}
     fig, axes = plt.subplots(1, len(problems), figsize=(4.2 * len(problems), 3.6), squeeze=False)
     for ax, p in zip(axes[0], problems):
         for m, g in runs[runs.problem == p].groupby("method"):
             k = np.array(json.loads(g.checkpoints.iloc[0]))
             C = np.array([json.loads(c) for c in g.hv_norm])
             med = np.median(C, axis=0)
-            ax.plot(k, med, label=m)
-            ax.fill_between(k, np.quantile(C, 0.25, axis=0), np.quantile(C, 0.75, axis=0), alpha=0.2)
+            ax.plot(k, med, label=m, color=colour[m])
+            ax.fill_between(k, np.quantile(C, 0.25, axis=0), np.quantile(C, 0.75, axis=0), alpha=0.2, color=colour[m])
         ax.set_title(p)
         ax.set_xlabel("true evaluations")
         ax.set_ylim(0, 1.05)
