@@ -128,8 +128,9 @@ class SurrogateNSGA2:
     max_fit_points, gp_max_iter   see ``surrogate``
     gp_trend      "none" (default) or "quadratic": add a quadratic-polynomial kernel,
                   c * (sigma0^2 + x.x')^2, to the Matern, so that a bowl-shaped output
-                  extrapolates as one; see ``surrogate``. Not the default: on the benchmark it
-                  raised C2-DTLZ2 but lowered DTLZ2 below its target (README of the benchmark)
+                  extrapolates as one; see ``surrogate``. Not the default: in the benchmark it
+                  raised C2-DTLZ2 (median HV 0.727 against 0.636) but lowered DTLZ2 below its
+                  target (0.838 against 0.853)
     unconstrained_picks  of each batch on a constrained problem, this many (at most q - 1)
                   come from a second search that ignores the problem's constraints (not the
                   failure model), inside the trust region around the front of all successful

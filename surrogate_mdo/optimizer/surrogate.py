@@ -36,6 +36,8 @@ class GPSettings:
 
 
 def _kernel(d: int, s: GPSettings):
+    if s.trend not in GP_TRENDS:
+        raise ValueError(f"unknown GP trend {s.trend!r}; choose from {GP_TRENDS}")
     k = ConstantKernel(1.0, (1e-2, 1e2)) * Matern(
         length_scale=np.full(d, 0.5), length_scale_bounds=s.length_scale_bounds, nu=2.5)
     if s.trend == "quadratic":
