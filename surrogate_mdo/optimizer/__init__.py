@@ -19,7 +19,8 @@ than trusted from the GPs' own standard deviations. On a constrained problem 5 p
 batch (``unconstrained_picks``) come from a second search that ignores the constraints; they
 are chosen by the ``spread`` rule (``unconstrained_infill``) against the front of all successful
 designs, so that a region the constraint GPs wrongly predict infeasible still gets evaluated.
-Baselines on the same evaluation and archive path: ``NSGA2Baseline`` (plain NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
+Baselines on the same evaluation and archive path: ``NSGA2Baseline`` (plain NSGA-II on the true
+model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
 
 Conventions a problem follows
 -----------------------------

@@ -22,7 +22,7 @@ from scipy.stats import qmc
 from .archive import Proposal
 from .hv import feasible_mask, non_dominated
 from .infill import INFILL_CRITERIA, select_infill
-from .surrogate import GP_TRENDS, GPSettings, SurrogateSet
+from .surrogate import GPSettings, SurrogateSet
 
 
 @dataclass(frozen=True)
@@ -178,8 +178,7 @@ class SurrogateNSGA2:
         for name in ("infill", "unconstrained_infill"):
             if getattr(self, name) not in INFILL_CRITERIA:
                 raise ValueError(f"unknown {name} criterion {getattr(self, name)!r}; choose from {INFILL_CRITERIA}")
-        if self.gp_trend not in GP_TRENDS:
-            raise ValueError(f"unknown gp_trend {self.gp_trend!r}; choose from {GP_TRENDS}")
+        GPSettings(trend=self.gp_trend)  # refuses an unknown trend now rather than at the first fit
 
     def config(self) -> dict:
         return {"name": type(self).__name__, **{k: v for k, v in asdict(self).items() if k != "stateful"}}

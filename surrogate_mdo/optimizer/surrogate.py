@@ -3,10 +3,10 @@
 Inputs are scaled to the unit cube, each output is standardised, and each GP has its own
 anisotropic Matérn-5/2 kernel times a constant, plus white noise; with ``trend="quadratic"``
 a quadratic-polynomial kernel is added, which extrapolates a bowl-shaped output as a bowl.
-Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous cycle's optimum (warm start) and from
-``restarts`` random starts drawn from the cycle's generator. Above ``max_fit_points`` training
-points the hyperparameters are fitted on a random subset of that size and the GP is then
-conditioned on all points: the O(n^3) likelihood gradient dominates the cycle, while a few hundred
+Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous cycle's
+optimum (warm start) and from ``restarts`` random starts drawn from the cycle's generator.
+Above ``max_fit_points`` training points the hyperparameters are fitted on a random subset of
+that size and the GP is then conditioned on all points: the O(n^3) likelihood gradient dominates the cycle, while a few hundred
 points already pin down d+2 hyperparameters.
 """
 
@@ -34,10 +34,12 @@ class GPSettings:
     noise_bounds: tuple[float, float] = (1e-9, 1e-4)
     trend: str = "none"
 
+    def __post_init__(self):
+        if self.trend not in GP_TRENDS:
+            raise ValueError(f"unknown gp_trend {self.trend!r}; choose from {GP_TRENDS}")
+
 
 def _kernel(d: int, s: GPSettings):
-    if s.trend not in GP_TRENDS:
-        raise ValueError(f"unknown GP trend {s.trend!r}; choose from {GP_TRENDS}")
     k = ConstantKernel(1.0, (1e-2, 1e2)) * Matern(
         length_scale=np.full(d, 0.5), length_scale_bounds=s.length_scale_bounds, nu=2.5)
     if s.trend == "quadratic":
