@@ -40,10 +40,11 @@ METHODS = {
     "surrogate_no_trust_region": lambda: SurrogateNSGA2(trust_radius=None),  # search the whole box
     "surrogate_feasibility_first": lambda: SurrogateNSGA2(unconstrained_picks=0),  # no pick ignores the constraints
     "surrogate_unconstrained_hvi": lambda: SurrogateNSGA2(unconstrained_infill="hvi_lcb"),  # those picks by HV gain
-    "surrogate_quadratic_trend": lambda: SurrogateNSGA2(gp_trend="quadratic"),  # GP kernel + quadratic trend
+    "surrogate_single_matern": lambda: SurrogateNSGA2(gp_kernel="matern"),  # one Matern per GP, not two
+    "surrogate_quadratic_trend": lambda: SurrogateNSGA2(gp_kernel="matern+quadratic"),  # Matern + quadratic
 }
 ABLATIONS = ("surrogate_spread", "surrogate_fixed_radius", "surrogate_no_trust_region", "surrogate_feasibility_first",
-             "surrogate_unconstrained_hvi", "surrogate_quadratic_trend")
+             "surrogate_unconstrained_hvi", "surrogate_single_matern", "surrogate_quadratic_trend")
 # the same algorithm as the default on a problem without constraints, so run only where there are some
 CONSTRAINED_ONLY = {"surrogate_feasibility_first", "surrogate_unconstrained_hvi"}
 TARGETS = {"zdt1": 0.95, "zdt3": 0.90, "dtlz2": 0.85, "c2dtlz2": 0.80}

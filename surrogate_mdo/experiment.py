@@ -21,6 +21,7 @@ from typing import Any, Mapping
 from surrogate_mdo.errors import InputError
 from surrogate_mdo.inputs import DesignSpace, Mission, load_design_space, mission_from_mapping
 from surrogate_mdo.inputs.design import design_space_from_mapping
+from surrogate_mdo.optimizer.surrogate import GP_KERNELS
 from surrogate_mdo.params import build, param, read_toml, section
 
 
@@ -48,6 +49,10 @@ class OptimizerSettings:
     # from 0.945 to 0.838 at 300; the spread rule now used for them is not measured there.
     unconstrained_picks: int = param(0, lo=0, hi=10_000, doc="picks per batch from a search that ignores "
                                      "the constraints (see SurrogateNSGA2); 0: every pick feasibility-first")
+    # "matern" here, against "matern+matern" in the generic SurrogateNSGA2: the launcher figures
+    # above were measured with one Matern per GP, and the sum of two is not measured on the launcher
+    gp_kernel: str = param("matern", choices=GP_KERNELS,
+                           doc="GP kernel (see surrogate_mdo.optimizer.surrogate)")
 
 
 @dataclass(frozen=True)
@@ -90,7 +95,8 @@ class Experiment:
         return SurrogateNSGA2(n_initial=o.n_initial or None, batch_size=o.batch_size,
                               pop_size=o.pop_size, generations=o.generations, infill=o.infill,
                               beta=o.beta, trust_radius=o.trust_radius or None, gp_restarts=o.gp_restarts,
-                              max_fit_points=o.max_fit_points, unconstrained_picks=o.unconstrained_picks)
+                              max_fit_points=o.max_fit_points, unconstrained_picks=o.unconstrained_picks,
+                              gp_kernel=o.gp_kernel)
 
     def problem(self):
         from surrogate_mdo.launcher_problem import LauncherProblem

@@ -126,11 +126,13 @@ class SurrogateNSGA2:
                   true models are deterministic, and a looser bound let the GPs explain a weak
                   but real input effect as noise (DTLZ2's distance variables)
     max_fit_points, gp_max_iter   see ``surrogate``
-    gp_trend      "none" (default) or "quadratic": add a quadratic-polynomial kernel,
-                  c * (sigma0^2 + x.x')^2, to the Matern, so that a bowl-shaped output
-                  extrapolates as one; see ``surrogate``. Not the default: in the benchmark it
-                  raised C2-DTLZ2 (median HV 0.727 against 0.636) but lowered DTLZ2 below its
-                  target (0.838 against 0.853)
+    gp_kernel     "matern+matern" (default), "matern" or "matern+quadratic"; see ``surrogate``.
+                  The sum of two Matérns lets a GP learn that some inputs act on an output
+                  apart from the others, and carry what it learned about them to regions of
+                  the others not yet sampled. On C2-DTLZ2 it is the difference between finding
+                  the four feasible patches of the front by 200 evaluations or not: what the
+                  GPs learn about the distance variables on the first patch found then holds
+                  on the others
     unconstrained_picks  of each batch on a constrained problem, this many (at most q - 1)
                   come from a second search that ignores the problem's constraints (not the
                   failure model), inside the trust region around the front of all successful
@@ -169,7 +171,7 @@ class SurrogateNSGA2:
     gp_noise_max: float = 1e-4
     max_fit_points: int = 200
     gp_max_iter: int = 100
-    gp_trend: str = "none"
+    gp_kernel: str = "matern+matern"
     unconstrained_picks: int = 5
     unconstrained_infill: str = "spread"
     stateful: bool = field(default=False, init=False, repr=False)
@@ -178,7 +180,7 @@ class SurrogateNSGA2:
         for name in ("infill", "unconstrained_infill"):
             if getattr(self, name) not in INFILL_CRITERIA:
                 raise ValueError(f"unknown {name} criterion {getattr(self, name)!r}; choose from {INFILL_CRITERIA}")
-        GPSettings(trend=self.gp_trend)  # refuses an unknown trend now rather than at the first fit
+        GPSettings(kernel=self.gp_kernel)  # refuses an unknown kernel now rather than at the first fit
 
     def config(self) -> dict:
         return {"name": type(self).__name__, **{k: v for k, v in asdict(self).items() if k != "stateful"}}
@@ -195,7 +197,7 @@ class SurrogateNSGA2:
         restarts = self.gp_restarts if warm is None or cycle % self.restart_every == 0 else 0
         s = SurrogateSet(p, GPSettings(restarts=restarts, max_fit_points=self.max_fit_points,
                                        max_iter=self.gp_max_iter, noise_bounds=(1e-9, self.gp_noise_max),
-                                       trend=self.gp_trend))
+                                       kernel=self.gp_kernel))
         if cycle == 0 or seen.ok.sum() < 3:
             return Proposal(X=s.from_unit(latin_hypercube(q, p.n_var, rng)))
         t0 = time.perf_counter()

@@ -1,13 +1,18 @@
 """Gaussian-process surrogates: one per modelled objective and constraint, plus a failure model.
 
 Inputs are scaled to the unit cube, each output is standardised, and each GP has its own
-anisotropic Matérn-5/2 kernel times a constant, plus white noise; with ``trend="quadratic"``
-a quadratic-polynomial kernel is added, which extrapolates a bowl-shaped output as a bowl.
+anisotropic Matérn-5/2 kernel times a constant, plus white noise (``kernel="matern"``).
+``"matern+matern"`` adds a second such Matérn with its own amplitude and length scales. Either
+part can ignore an input by taking the upper length-scale bound, so the sum can represent an
+output that is the sum of effects of separate groups of inputs. A GP that has learned such a
+split transfers what it learned about one group (DTLZ2's distance variables, say) to values of
+the other group that it has not seen yet. ``"matern+quadratic"`` adds a quadratic-polynomial
+kernel instead, which extrapolates a bowl-shaped output as a bowl.
 Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous cycle's
 optimum (warm start) and from ``restarts`` random starts drawn from the cycle's generator.
 Above ``max_fit_points`` training points the hyperparameters are fitted on a random subset of
-that size and the GP is then conditioned on all points: the O(n^3) likelihood gradient dominates the cycle, while a few hundred
-points already pin down d+2 hyperparameters.
+that size and the GP is then conditioned on all points: the likelihood gradient dominates the
+cycle, while a few hundred points already pin down the hyperparameters.
 """
 
 from __future__ import annotations
@@ -21,8 +26,10 @@ from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import ConstantKernel, DotProduct, Exponentiation, Matern, WhiteKernel
 
+from .likelihood import negative_log_marginal_likelihood
+
 FAILURE_KEY = "failed"
-GP_TRENDS = ("none", "quadratic")
+GP_KERNELS = ("matern", "matern+matern", "matern+quadratic")
 
 
 @dataclass(frozen=True)
@@ -32,18 +39,22 @@ class GPSettings:
     max_iter: int = 100
     length_scale_bounds: tuple[float, float] = (1e-2, 1e2)
     noise_bounds: tuple[float, float] = (1e-9, 1e-4)
-    trend: str = "none"
+    kernel: str = "matern"
 
     def __post_init__(self):
-        if self.trend not in GP_TRENDS:
-            raise ValueError(f"unknown gp_trend {self.trend!r}; choose from {GP_TRENDS}")
+        if self.kernel not in GP_KERNELS:
+            raise ValueError(f"unknown gp_kernel {self.kernel!r}; choose from {GP_KERNELS}")
 
 
 def _kernel(d: int, s: GPSettings):
     k = ConstantKernel(1.0, (1e-2, 1e2)) * Matern(
         length_scale=np.full(d, 0.5), length_scale_bounds=s.length_scale_bounds, nu=2.5)
-    if s.trend == "quadratic":
+    if s.kernel == "matern+quadratic":
         k = k + ConstantKernel(0.1, (1e-4, 1e2)) * Exponentiation(DotProduct(1.0, (1e-2, 1e2)), 2)
+    elif s.kernel == "matern+matern":
+        # a different start from the first part's, or the two would stay identical
+        k = k + ConstantKernel(0.1, (1e-4, 1e2)) * Matern(
+            length_scale=np.full(d, 2.0), length_scale_bounds=s.length_scale_bounds, nu=2.5)
     return k + WhiteKernel(1e-6, s.noise_bounds)
 
 
@@ -61,8 +72,11 @@ class OutputGP:
         self.mean, self.scale = 0.0, 1.0
 
     def _lbfgs(self, obj_func, initial_theta, bounds):
-        res = scipy_minimize(obj_func, initial_theta, method="L-BFGS-B", jac=True, bounds=bounds,
-                             options={"maxiter": self.settings.max_iter})
+        # scikit-learn's own objective builds an n x n x d gradient tensor; ours gives the same
+        # values from matrix products (``likelihood``), 4-6x faster at 200 points
+        X, z = self._fit_data
+        res = scipy_minimize(negative_log_marginal_likelihood, initial_theta, args=(X, z, self.settings.kernel),
+                             method="L-BFGS-B", jac=True, bounds=bounds, options={"maxiter": self.settings.max_iter})
         return res.x, res.fun
 
     def fit(self, X: np.ndarray, y: np.ndarray, rng: np.random.Generator, warm_theta=None) -> list[float]:
@@ -74,6 +88,7 @@ class OutputGP:
         if len(X) > self.settings.max_fit_points:
             subset = np.sort(rng.choice(len(X), self.settings.max_fit_points, replace=False))
         fit_X, fit_z = (X, z) if subset is None else (X[subset], z[subset])
+        self._fit_data = (fit_X, fit_z)
         kernel = _kernel(self.d, self.settings)
         if warm_theta is not None and len(warm_theta) == len(kernel.theta):
             kernel = kernel.clone_with_theta(np.clip(warm_theta, *kernel.bounds.T))
@@ -98,9 +113,13 @@ class OutputGP:
 
     @property
     def prior_sd(self) -> float:
-        """Standard deviation far from all data: the constant kernel's amplitude."""
-        matern = self.gp.kernel_.k1.k1 if self.settings.trend == "quadratic" else self.gp.kernel_.k1
-        return self.scale * float(np.sqrt(matern.k1.constant_value))
+        """Standard deviation far from all data: the Matern amplitudes (a quadratic trend's
+        variance grows without bound, so it is left out)."""
+        k = self.gp.kernel_.k1
+        if self.settings.kernel == "matern":
+            return self.scale * float(np.sqrt(k.k1.constant_value))
+        amplitudes = [k.k1.k1.constant_value] + ([k.k2.k1.constant_value] if self.settings.kernel == "matern+matern" else [])
+        return self.scale * float(np.sqrt(sum(amplitudes)))
 
 
 def output_keys(n_obj: int, n_constr: int) -> list[str]:

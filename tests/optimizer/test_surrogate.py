@@ -1,42 +1,63 @@
-"""The GP kernel options: the quadratic trend, and the rejection of unknown options."""
+"""The GP kernel options: what the added kernels extrapolate, and the rejection of unknown options."""
 
 import numpy as np
 import pytest
 
 from surrogate_mdo.optimizer import SurrogateNSGA2
-from surrogate_mdo.optimizer.surrogate import GPSettings, OutputGP
+from surrogate_mdo.optimizer.surrogate import GP_KERNELS, GPSettings, OutputGP
 
 
 def _bowl(X):
     return np.sum((X - 0.5) ** 2, axis=1)
 
 
-def _extrapolation_error(trend: str) -> float:
+def _extrapolation_error(kernel: str) -> float:
     """Trained on one corner of the cube, tested on the opposite one, where the bowl rises again."""
     rng = np.random.default_rng(3)
     X_train = rng.uniform(0.0, 0.55, (40, 4))
     X_test = rng.uniform(0.75, 1.0, (200, 4))
-    gp = OutputGP(4, GPSettings(restarts=1, trend=trend))
+    gp = OutputGP(4, GPSettings(restarts=1, kernel=kernel))
     gp.fit(X_train, _bowl(X_train), np.random.default_rng(0))
     return float(np.sqrt(np.mean((gp.predict(X_test)[0] - _bowl(X_test)) ** 2)))
 
 
 def test_quadratic_trend_extrapolates_a_bowl_as_a_bowl():
-    plain, trend = _extrapolation_error("none"), _extrapolation_error("quadratic")
+    plain, trend = _extrapolation_error("matern"), _extrapolation_error("matern+quadratic")
     assert trend < 0.2 * plain
 
 
-@pytest.mark.parametrize("trend", ["none", "quadratic"])
-def test_prior_sd_is_the_sd_far_from_the_data_of_the_matern_part(trend):
+def _separable(X):
+    return np.sin(3 * X[:, 0]) + np.sum((X[:, 1:] - 0.5) ** 2, axis=1)
+
+
+def _transfer_error(kernel: str) -> float:
+    """x0 in [0, 0.4] seen with every value of the other inputs; x0 in [0.6, 1] seen only with
+    the others in [0, 0.3], and tested with them in [0.5, 1]."""
+    rng = np.random.default_rng(3)
+    X_full = np.column_stack([rng.uniform(0.0, 0.4, 30), rng.uniform(0.0, 1.0, (30, 3))])
+    X_corner = np.column_stack([rng.uniform(0.6, 1.0, 15), rng.uniform(0.0, 0.3, (15, 3))])
+    X_test = np.column_stack([rng.uniform(0.6, 1.0, 200), rng.uniform(0.5, 1.0, (200, 3))])
+    X_train = np.vstack([X_full, X_corner])
+    gp = OutputGP(4, GPSettings(restarts=2, kernel=kernel))
+    gp.fit(X_train, _separable(X_train), np.random.default_rng(0))
+    return float(np.sqrt(np.mean((gp.predict(X_test)[0] - _separable(X_test)) ** 2)))
+
+
+def test_sum_of_materns_carries_a_separate_effect_to_unseen_regions():
+    assert _transfer_error("matern+matern") < 0.5 * _transfer_error("matern")
+
+
+@pytest.mark.parametrize("kernel", GP_KERNELS)
+def test_prior_sd_is_the_sd_far_from_the_data_of_the_matern_part(kernel):
     rng = np.random.default_rng(1)
     X = rng.uniform(0.0, 1.0, (30, 3))
-    gp = OutputGP(3, GPSettings(restarts=0, trend=trend))
+    gp = OutputGP(3, GPSettings(restarts=0, kernel=kernel))
     gp.fit(X, np.sin(6 * X[:, 0]) + X[:, 1], rng)
     near = gp.predict(X[:5])[1]
     assert gp.prior_sd > 0 and np.all(near < 0.05 * gp.prior_sd)
 
 
-@pytest.mark.parametrize("option", [{"gp_trend": "cubic"}, {"unconstrained_infill": "best"}, {"infill": "ei"}])
+@pytest.mark.parametrize("option", [{"gp_kernel": "cubic"}, {"unconstrained_infill": "best"}, {"infill": "ei"}])
 def test_unknown_options_are_refused_by_name(option):
     with pytest.raises(ValueError, match=next(iter(option.values()))):
         SurrogateNSGA2(**option)
