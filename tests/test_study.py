@@ -67,10 +67,18 @@ def test_small_end_to_end_run_writes_its_tables(tmp_path, capsys):
         study.start(_config(tmp_path, 24), out)
 
 
+def test_experiment_keeps_one_matern_unless_it_asks_for_two(tmp_path):
+    assert load_experiment(_config(tmp_path)).algorithm().gp_kernel == "matern"
+    path = tmp_path / "two.toml"
+    path.write_text(TINY.format(budget=40).replace("[optimizer]\n", "[optimizer]\ngp_kernel = 'matern+matern'\n"))
+    assert load_experiment(path).algorithm().gp_kernel == "matern+matern"
+
+
 @pytest.mark.parametrize("text, key", [
     ("budget = 'many'\n", "budget"),
     ("colour = 1\n", "colour"),
     ("[optimizer]\ninfill = 'magic'\n", "optimizer.infill"),
+    ("[optimizer]\ngp_kernel = 'rbf'\n", "optimizer.gp_kernel"),
     ("[mission.orbit]\naltitude_m = -5.0\n", "mission.orbit.altitude_m"),
     ("[design_space.variables.diameter_m]\nlower = 2.0\nupper = 1.0\n", "variables.diameter_m"),
 ])

@@ -9,7 +9,9 @@ This package knows nothing of rockets: it optimizes any pymoo ``Problem`` with o
     res.pareto_F, res.history
 
 Algorithm (``SurrogateNSGA2``): an optimised Latin hypercube of n0 = 2(d+1) true evaluations;
-then per cycle one GP per objective and constraint (``surrogate``), NSGA-II on their predictions
+then per cycle one GP per objective and constraint (``surrogate``), whose kernel is the sum of
+two anisotropic Matérns so that what a GP learns about some inputs carries over to regions of
+the others it has not seen (``gp_kernel``), NSGA-II on their predictions
 inside a trust region around the true non-dominated designs, and q = ``batch_size`` infill
 points chosen by greedy hypervolume improvement of the predicted mean with a duplicate-distance
 rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius
