@@ -73,7 +73,8 @@ class OutputGP:
 
     def _lbfgs(self, obj_func, initial_theta, bounds):
         # scikit-learn's own objective builds an n x n x d gradient tensor; ours gives the same
-        # values from matrix products (``likelihood``), 4-6x faster at 200 points
+        # values from matrix products (``likelihood``), 5-9x faster at 100-300 points
+        # (experiments/bench_gp_likelihood.py)
         X, z = self._fit_data
         res = scipy_minimize(negative_log_marginal_likelihood, initial_theta, args=(X, z, self.settings.kernel),
                              method="L-BFGS-B", jac=True, bounds=bounds, options={"maxiter": self.settings.max_iter})
