@@ -36,6 +36,7 @@ def negative_log_marginal_likelihood(theta: np.ndarray, X: np.ndarray, z: np.nda
         e = np.exp(-np.sqrt(5.0) * r)
         K_m = c * (1.0 + np.sqrt(5.0) * r + 5.0 / 3.0 * r**2) * e
         K += K_m
+        # dK/dlog l_k = per_sq_distance * (a_ik - a_jk)^2
         materns.append((A, K_m, 5.0 / 3.0 * c * (1.0 + np.sqrt(5.0) * r) * e))
     if kernel == "matern+quadratic":
         c_t, s0_sq = np.exp(theta[d + 1]), np.exp(2.0 * theta[d + 2])
@@ -51,8 +52,8 @@ def negative_log_marginal_likelihood(theta: np.ndarray, X: np.ndarray, z: np.nda
     lml = -0.5 * z @ alpha - np.log(np.diag(L)).sum() - 0.5 * n * np.log(2.0 * np.pi)
     W = np.outer(alpha, alpha) - cho_solve((L, True), np.eye(n), check_finite=False)
     grad = []
-    for A, K_m, dK_dr in materns:
-        P = W * dK_dr
+    for A, K_m, per_sq_distance in materns:
+        P = W * per_sq_distance
         grad.append(0.5 * np.sum(W * K_m))
         grad.extend((A**2).T @ P.sum(axis=1) - np.sum(A * (P @ A), axis=0))
     if kernel == "matern+quadratic":
