@@ -21,7 +21,6 @@ from typing import Any, Mapping
 from surrogate_mdo.errors import InputError
 from surrogate_mdo.inputs import DesignSpace, Mission, load_design_space, mission_from_mapping
 from surrogate_mdo.inputs.design import design_space_from_mapping
-from surrogate_mdo.optimizer.surrogate import GP_KERNELS
 from surrogate_mdo.params import build, param, read_toml, section
 
 
@@ -51,7 +50,9 @@ class OptimizerSettings:
                                      "the constraints (see SurrogateNSGA2); 0: every pick feasibility-first")
     # "matern" here, against "matern+matern" in the generic SurrogateNSGA2: the launcher figures
     # above were measured with one Matern per GP, and the sum of two is not measured on the launcher
-    gp_kernel: str = param("matern", choices=GP_KERNELS,
+    # the names of surrogate.GP_KERNELS (tested), spelt out: importing the optimizer here would
+    # cost every experiment load some 3 s of scikit-learn and pymoo imports
+    gp_kernel: str = param("matern", choices=("matern", "matern+matern", "matern+quadratic"),
                            doc="GP kernel (see surrogate_mdo.optimizer.surrogate)")
 
 

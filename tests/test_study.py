@@ -74,6 +74,16 @@ def test_experiment_keeps_one_matern_unless_it_asks_for_two(tmp_path):
     assert load_experiment(path).algorithm().gp_kernel == "matern+matern"
 
 
+def test_experiment_offers_every_gp_kernel():
+    from dataclasses import fields
+
+    from surrogate_mdo.experiment import OptimizerSettings
+    from surrogate_mdo.optimizer.surrogate import GP_KERNELS
+
+    field = next(f for f in fields(OptimizerSettings) if f.name == "gp_kernel")
+    assert tuple(field.metadata["choices"]) == GP_KERNELS
+
+
 @pytest.mark.parametrize("text, key", [
     ("budget = 'many'\n", "budget"),
     ("colour = 1\n", "colour"),
