@@ -26,22 +26,24 @@ from pathlib import Path
 
 import numpy as np
 
+from sklearn.gaussian_process.kernels import Matern
+
 from surrogate_mdo.optimizer import hypervolume
 from surrogate_mdo.optimizer.archive import Archive
 from surrogate_mdo.optimizer.benchmarks import BENCHMARKS, reference_front
+from surrogate_mdo.optimizer.hv import feasible_mask
 from surrogate_mdo.optimizer.surrogate import GP_KERNELS, GPSettings, SurrogateSet
 
 ARCHIVES = Path(__file__).resolve().parents[1] / "results" / "benchmark_optimizer" / "archives"
 PATCHES = ("corner 1", "corner 2", "corner 3", "centre")
-RADIUS = 0.4  # pymoo's C2-DTLZ2 radius for three objectives
 N_POSITION = 2
 
 
-def patch_terms(F: np.ndarray) -> np.ndarray:
+def patch_terms(F: np.ndarray, radius: float) -> np.ndarray:
     """The constraint's terms, one column per patch (<= 0 inside it); the constraint is their min."""
     m = F.shape[1]
-    corners = [(F[:, i] - 1) ** 2 + np.sum(np.delete(F, i, axis=1) ** 2, axis=1) - RADIUS**2 for i in range(m)]
-    centre = np.sum((F - 1 / np.sqrt(m)) ** 2, axis=1) - RADIUS**2
+    corners = [(F[:, i] - 1) ** 2 + np.sum(np.delete(F, i, axis=1) ** 2, axis=1) - radius**2 for i in range(m)]
+    centre = np.sum((F - 1 / np.sqrt(m)) ** 2, axis=1) - radius**2
     return np.column_stack([*corners, centre])
 
 
@@ -57,13 +59,13 @@ def load(method: str, seed: int) -> dict[str, np.ndarray]:
 
 
 def patch_table(method: str, seeds: list[int]) -> None:
-    front = reference_front("c2dtlz2")
+    front, radius = reference_front("c2dtlz2"), BENCHMARKS["c2dtlz2"].make().r
     runs = {seed: load(method, seed) for seed in seeds}
     print(f"method {method}: per patch, feasible designs / first feasible evaluation / min g / HV alone")
     for seed, ev in runs.items():
-        F, ok = ev["F"], ev["status"] == "ok"
-        terms = patch_terms(F)
-        feasible = ok & (ev["G"][:, 0] <= 0)
+        F = ev["F"]
+        terms = patch_terms(F, radius)
+        feasible = feasible_mask(ev["G"], ev["status"])
         g = np.linalg.norm(F, axis=1) - 1
         cells = []
         for j, name in enumerate(PATCHES):
@@ -83,12 +85,12 @@ def gp_knowledge(method: str, seed: int, k: int, kernel: str) -> None:
     problem = BENCHMARKS["c2dtlz2"].make()
     surrogates = SurrogateSet(problem, GPSettings(kernel=kernel))
     surrogates.fit(X, np.hstack([F, G]), np.ones(k, dtype=bool), np.random.default_rng(seed), None)
-    d = problem.n_var
+    n_distance = problem.n_var - N_POSITION
     print(f"\nseed {seed}, first {k} evaluations, kernel {kernel}: distance variables with length scale < 5, per part")
     for j in range(problem.n_obj):
-        theta = np.exp(surrogates.models[f"f{j}"].gp.kernel_.theta)
-        parts = [theta[1 + i * (d + 1): 1 + i * (d + 1) + d] for i in range(2 if kernel == "matern+matern" else 1)]
-        print(f"  f{j}: " + " / ".join(f"{int(np.sum(ls[N_POSITION:] < 5))} of {d - N_POSITION}" for ls in parts))
+        params = surrogates.models[f"f{j}"].gp.kernel_.get_params().values()
+        parts = [np.atleast_1d(p.length_scale) for p in params if isinstance(p, Matern)]
+        print(f"  f{j}: " + " / ".join(f"{int(np.sum(ls[N_POSITION:] < 5))} of {n_distance}" for ls in parts))
     best = int(np.argmin(np.linalg.norm(F, axis=1)))
     print(f"  design {best} (best converged) with its distance variables moved a fraction t of the way to 0.5:")
     for t in (0.0, 0.25, 0.5, 0.75, 1.0):
