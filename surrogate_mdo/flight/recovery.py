@@ -27,7 +27,7 @@ from surrogate_mdo.flight.propagator import (G0, HISTORY_ROWS, Propagator, State
 from surrogate_mdo.inputs import Design, Mission
 from surrogate_mdo.vehicle import aerodynamics as aero
 from surrogate_mdo.vehicle.launcher import Launcher
-from surrogate_mdo.vehicle.sizing import size_rcs
+from surrogate_mdo.vehicle.components import size_rcs
 
 DESCENT_ROWS = 2000   # history rows of a dispersed descent (its peaks are read from them)
 

@@ -20,7 +20,7 @@ from matplotlib.patches import Circle, FancyBboxPatch, Polygon, Rectangle  # noq
 
 from surrogate_mdo.assumptions.sizing import SizingAssumptions  # noqa: E402
 from surrogate_mdo.vehicle.launcher import Component, Launcher, Stage  # noqa: E402
-from surrogate_mdo.vehicle.sizing import ThrustChamber, size_thrust_chamber  # noqa: E402
+from surrogate_mdo.vehicle.components import ThrustChamber, size_thrust_chamber  # noqa: E402
 
 DPI = 110
 
