@@ -11,6 +11,7 @@ from pathlib import Path
 from surrogate_mdo.plots import study as sp
 from surrogate_mdo.plots import vehicle as vp
 from surrogate_mdo.plots.flight import mission_limits, plot_flight
+from surrogate_mdo.plots.side_view import plot_side_view
 from surrogate_mdo.plots.surrogates import plot_surrogate_accuracy
 
 HIGHLIGHT_DIRS = {"max payload": "max_payload", "min cost": "min_cost", "knee": "knee"}
@@ -66,6 +67,6 @@ def write_plots(run_dir: str | Path, note=None) -> list[Path]:
         title = f"{label}: payload {e.payload_kg:.0f} kg, cost {e.cost_per_launch_musd:.2f} M$"
         paths += plot_flight(e.flight, out, f"[{label}] ", *mission_limits(exp.mission))
         paths.append(vp.plot_mass_breakdown(e.launcher, out / "mass_breakdown.png", title=title))
-        paths.append(vp.plot_side_view(e.launcher, out / "side_view.png", title=title,
-                                       assumptions=exp.mission.assumptions.sizing))
+        paths.append(plot_side_view(e.launcher, out / "side_view.png", title=title,
+                                    assumptions=exp.mission.assumptions.sizing))
     return paths

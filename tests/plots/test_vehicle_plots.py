@@ -12,6 +12,8 @@ from PIL import Image
 
 from surrogate_mdo.inputs import load_design, load_mission
 from surrogate_mdo.plots import vehicle as vp
+from surrogate_mdo.plots.side_view import plot_side_view
+from surrogate_mdo.plots.side_view_geometry import side_view_geometry
 from surrogate_mdo.vehicle.sizing import size_launcher
 
 
@@ -30,7 +32,7 @@ def parts(g, kind=None, stage=None):
 
 
 def test_stages_stack_to_the_launcher_length(launcher, mission):
-    g = vp.side_view_geometry(launcher, mission.assumptions.sizing)
+    g = side_view_geometry(launcher, mission.assumptions.sizing)
     z = g.stage_z_m
     assert z["stage1"][0] == 0.0
     assert z["stage1"][1] == pytest.approx(z["stage2"][0], abs=1e-12)
@@ -47,7 +49,7 @@ def test_stages_stack_to_the_launcher_length(launcher, mission):
 def test_length_margin_recovered_from_the_sizing(launcher, mission):
     """The stage lengths hold the length margin; the drawing infers it from the component
     lengths and the re-sized stage-2 nozzle, and must land on the mission's value."""
-    g = vp.side_view_geometry(launcher, mission.assumptions.sizing)
+    g = side_view_geometry(launcher, mission.assumptions.sizing)
     margin = mission.assumptions.sizing.stage.length_margin
     assert g.length_margin["stage2"] == pytest.approx(margin, rel=1e-9)
     applies = not launcher.reusable or mission.assumptions.sizing.stage.margins_on_reusable_stage
@@ -56,7 +58,7 @@ def test_length_margin_recovered_from_the_sizing(launcher, mission):
 
 
 def test_tanks_and_engines_drawn_at_their_sized_dimensions(launcher, mission):
-    g = vp.side_view_geometry(launcher, mission.assumptions.sizing)
+    g = side_view_geometry(launcher, mission.assumptions.sizing)
     R = launcher.diameter_m / 2
     for stage_name, stage in (("stage1", launcher.stage1), ("stage2", launcher.stage2)):
         tanks = {p.name: p for p in parts(g, "tank", stage_name)}
@@ -81,7 +83,7 @@ def test_tanks_and_engines_drawn_at_their_sized_dimensions(launcher, mission):
 
 
 def test_recovery_hardware_only_on_the_reusable_stage(launcher, mission):
-    g = vp.side_view_geometry(launcher, mission.assumptions.sizing)
+    g = side_view_geometry(launcher, mission.assumptions.sizing)
     kinds = {p.kind: p for p in g.parts}
     if launcher.reusable:
         lengths = {c.name: c.length_m for c in launcher.recovery_systems}
@@ -98,7 +100,7 @@ def test_recovery_hardware_only_on_the_reusable_stage(launcher, mission):
 def test_nose_profile_closes_at_the_tip(launcher, mission, profile):
     a = mission.assumptions.sizing
     a = dataclasses.replace(a, upper=dataclasses.replace(a.upper, fairing_profile=profile))
-    g = vp.side_view_geometry(launcher, a)
+    g = side_view_geometry(launcher, a)
     z = np.array([p[0] for p in g.nose_profile])
     r = np.array([p[1] for p in g.nose_profile])
     R = launcher.diameter_m / 2
@@ -114,7 +116,7 @@ def test_nose_profile_closes_at_the_tip(launcher, mission, profile):
 def test_other_assumptions_are_flagged(launcher, mission):
     a = mission.assumptions.sizing
     other = dataclasses.replace(a, engine=dataclasses.replace(a.engine, nozzle_half_angle_deg=20.0))
-    g = vp.side_view_geometry(launcher, other)
+    g = side_view_geometry(launcher, other)
     assert any("engine outline" in n for n in g.notes)
 
 
@@ -139,8 +141,8 @@ def _assert_png(path):
 def test_plots_written(launcher, mission, tmp_path):
     name = "reusable" if launcher.reusable else "expendable"
     p1 = vp.plot_mass_breakdown(launcher, tmp_path / f"{name}/mass.png", title="baseline")
-    p2 = vp.plot_side_view(launcher, tmp_path / f"{name}/side.png", title="baseline",
+    p2 = plot_side_view(launcher, tmp_path / f"{name}/side.png", title="baseline",
                            assumptions=mission.assumptions.sizing)
-    p3 = vp.plot_side_view(launcher, tmp_path / f"{name}/side_default.png")
+    p3 = plot_side_view(launcher, tmp_path / f"{name}/side_default.png")
     for p in (p1, p2, p3):
         _assert_png(p)
