@@ -142,7 +142,7 @@ def test_plots_written(launcher, mission, tmp_path):
     name = "reusable" if launcher.reusable else "expendable"
     p1 = vp.plot_mass_breakdown(launcher, tmp_path / f"{name}/mass.png", title="baseline")
     p2 = plot_side_view(launcher, tmp_path / f"{name}/side.png", title="baseline",
-                           assumptions=mission.assumptions.sizing)
+                        assumptions=mission.assumptions.sizing)
     p3 = plot_side_view(launcher, tmp_path / f"{name}/side_default.png")
     for p in (p1, p2, p3):
         _assert_png(p)
