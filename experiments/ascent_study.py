@@ -111,12 +111,25 @@ def sweep_tw(points: int) -> dict:
         rows.append({"thrust_to_weight_s2": float(tw), "capability_held_kg": held,
                      "capability_resolved_kg": solved, **guidance})
         print(json.dumps(rows[-1]), flush=True)
-    import surrogate_mdo
-    return {"package": str(Path(surrogate_mdo.__file__).parent),
+    return {"code": _code_version(),
             "baseline": {n: getattr(base, n) for n in base.__dataclass_fields__},
             "held": "every design variable but stage-2 thrust-to-weight at the baseline",
             "resolved": "as held, with " + " and ".join(GUIDANCE) + " re-solved at each point",
             "rows": rows}
+
+
+def _code_version() -> str:
+    """The commit of the package that ran, never its path on this machine."""
+    import subprocess
+
+    import surrogate_mdo
+    root = Path(surrogate_mdo.__file__).resolve().parent
+    try:
+        out = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"],
+                             capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        out = ""
+    return out or "unknown (not a git checkout)"
 
 
 def plot(before_path: str, after_path: str, out: str) -> None:

@@ -138,6 +138,21 @@ def test_nothing_points_outside_the_repository():
     assert not hits, "pointers outside the repository (carry the facts into docs/): " + "; ".join(hits)
 
 
+# A path of the machine that produced a result means nothing in a user's clone.
+MACHINE_PATHS = ("/" + "work/", "/" + "tmp/", "/" + "home/", "/" + "root/", "C:" + "\\Users")
+
+
+def test_results_and_docs_name_no_machine_path():
+    hits = []
+    for f in _repository_text_files():
+        top = f.relative_to(ROOT).parts[0]
+        if top not in ("README.md", "docs", "results"):
+            continue
+        text = f.read_text(encoding="utf-8", errors="replace")
+        hits += [f"{f.relative_to(ROOT)}: {pattern!r}" for pattern in MACHINE_PATHS if pattern in text]
+    assert not hits, "paths of the machine that wrote them (name the commit instead): " + "; ".join(hits)
+
+
 LINK = re.compile(r"\[[^\]]*\]\(([^)#\s]+)(?:#[^)]*)?\)")
 
 
