@@ -21,7 +21,7 @@ from threadpoolctl import threadpool_limits
 
 from .archive import Proposal
 from .evaluated import Evaluated, cycle_rng
-from .infill import select_infill, space_filling
+from .infill import free_picks, select_infill, space_filling
 from .progress import FIT, SEARCH, ProgressEvent, Reporter, silent
 from .search import nsga2
 from .model_choice import batch_scores, choose
@@ -137,7 +137,8 @@ class SurrogateNSGA2:
         s.choice = dict(zip(s.keys, choice))
         t1 = time.perf_counter()
         radius = None if self.trust_region.radius is None else self._radius(s, seen, cycle)
-        n_free = min(self.infill.unconstrained_picks, q - 1) if p.n_ieq_constr else 0
+        free_history = state.get("free", [])
+        n_free = free_picks(min(self.infill.unconstrained_picks, q - 1), free_history, seen) if p.n_ieq_constr else 0
         searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free, self.infill.criterion)]
         if n_free:
             nd = seen.front(seen.ok)
@@ -163,6 +164,7 @@ class SurrogateNSGA2:
         X = s.from_unit(np.vstack(picks))
         predicted = {f: [[float(v) for v in row] for row in P] for f, P in s.predict_families(X).items()}
         state = {"theta": theta, "window": window, "choice": choice, "accuracy": accuracy,
+                 "free": (free_history + [[cycle, n_free]])[-Infill.FREE_WINDOW:],
                  "predicted": {"cycle": cycle, "families": predicted}}
         return Proposal(X=X, hyperparameters=state, fit_time_s=t1 - t0, search_time_s=search_s, select_time_s=select_s)
 

@@ -120,3 +120,27 @@ def space_filling(U_pool: np.ndarray, violation: np.ndarray, U_seen: np.ndarray,
             picks.append(int(best))
             dist = np.minimum(dist, cdist(U_pool, U_pool[best][None, :])[:, 0])
     return U_pool[picks].reshape(len(picks), U_pool.shape[1])
+
+
+def free_picks(n: int, history: list, seen) -> int:
+    """How many picks of this batch go to the search that ignores the constraints (at most n).
+
+    None while no evaluated design is feasible: that search cannot look for the feasible region,
+    the feasibility-first one can. After that, ``n`` unless none of the unconstrained picks of
+    the last ``Infill.FREE_WINDOW`` batches that had any (``history``: [cycle, number of
+    unconstrained picks], which were the last picks of that cycle) was feasible; then
+    ``Infill.FREE_PROBE``, which keeps watching in case that changes."""
+    from .settings import Infill
+
+    feasible = seen.feasible
+    if n == 0 or not feasible.any():
+        return 0
+    judged = [(c, k) for c, k in history if k > 0][-Infill.FREE_WINDOW:]
+    if len(judged) < Infill.FREE_WINDOW:
+        return n
+    for c, k in judged:
+        rows = np.flatnonzero(seen.cycle == c)
+        if len(rows) < k or feasible[rows[-k:]].any():
+            return n
+    return min(n, Infill.FREE_PROBE)
+

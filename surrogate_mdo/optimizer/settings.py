@@ -33,7 +33,10 @@ class GP:
                   conditioning the old ones on the new data between, ended at 0.76 (and DTLZ2 at
                   0.874 against 0.900)
     max_fit_points  above this many training points the hyperparameters are fitted on a random
-                  subset of that size, and the GP is then conditioned on all points
+                  subset of that size, and the GP is then conditioned on all points. 120 would cut
+                  the launcher's fit 3-7x (39.6 against 130.4 s in a cycle at n = 284 with
+                  restarts) but costs C2-DTLZ2: 0.953/0.972/0.974 against 0.976/0.986/0.986 on
+                  seeds 0-2 (OSY 0.991/0.995/0.996, ZDT3 unchanged), below its 0.975 target
     max_iter      L-BFGS-B iterations of each likelihood search
     models        model families each output may use, chosen per output by Kendall's tau on the
                   last ``MODEL_WINDOW`` batches before they were evaluated (``model_choice``):
@@ -112,7 +115,16 @@ class Infill:
                   Feasibility-first search and infill never evaluate a design the constraint GPs
                   predict infeasible, so a wrong "infeasible" is never corrected: on C2-DTLZ2 the
                   GP predicted the centre patch infeasible with confidence (G = 0.20 +- 0.05,
-                  truth -0.16) and every run stayed on the one patch it found first
+                  truth -0.16) and every run stayed on the one patch it found first. They earn
+                  their share (``infill.free_picks``): none while no evaluated design is feasible,
+                  and ``FREE_PROBE`` once none of those of the last ``FREE_WINDOW`` batches that had
+                  any came out feasible. On the launcher they never did: 0 feasible of 345 over
+                  seeds 1-3 (median total violation 13.6-14.9, the feasibility-first picks'
+                  0.22-1.59), so half of every batch was lost; with the rule seed 1 reached 0.757
+                  of the reference front's HV (was 0.704) and seed 3 0.452 (was no feasible design
+                  at 184 evaluations). On the benchmark (seeds 0-2, 200 evaluations): OSY
+                  0.991/0.995/0.995 (was 0.993/0.993/0.993), C2-DTLZ2 0.976/0.986/0.986 (was
+                  0.984/0.983/0.981), ZDT3 bit-identical (unconstrained)
     unconstrained_criterion  "spread" by default: the max-min distance rule goes where the front
                   has no designs yet; the hypervolume gain against the unconverged unconstrained
                   front never took a design toward the centre of C2-DTLZ2's concave front, whose
@@ -129,6 +141,10 @@ class Infill:
     """
 
     MIN_DISTANCE: ClassVar[float] = 1e-3
+    # the unconstrained picks are judged on the last FREE_WINDOW batches that had any; when none
+    # of them landed feasible, FREE_PROBE picks (not 0) keep checking whether that has changed
+    FREE_WINDOW: ClassVar[int] = 3
+    FREE_PROBE: ClassVar[int] = 1
 
     criterion: str = "hvi_lcb"
     beta: float = 0.0
