@@ -68,6 +68,8 @@ class OptimizerSettings:
     pop_size: int = param(100, lo=4, hi=100_000, doc="NSGA-II population (on the surrogates, or "
                                                        "on the true model for algorithm = nsga2)")
     generations: int = param(50, lo=1, hi=100_000, doc="NSGA-II generations per cycle on the surrogates")
+    polish_rounds: int = param(60, lo=0, hi=100_000, doc="rounds of the compass search that polishes the "
+                               "search's candidates onto the predicted front (0: none)")
     gp: GPSection = section(GPSection)
     trust_region: TrustRegionSection = section(TrustRegionSection)
     infill: InfillSection = section(InfillSection)
@@ -83,7 +85,7 @@ def surrogate_algorithm(o: OptimizerSettings):
     """The SurrogateNSGA2 of these settings."""
     from surrogate_mdo.optimizer import GP, Infill, SurrogateNSGA2, TrustRegion
     return SurrogateNSGA2(n_initial=o.n_initial or None, batch_size=o.batch_size, pop_size=o.pop_size,
-                          generations=o.generations,
+                          generations=o.generations, polish_rounds=o.polish_rounds,
                           gp=GP(kernel=o.gp.kernel, restarts=o.gp.restarts,
                                 max_fit_points=o.gp.max_fit_points),
                           trust_region=TrustRegion(radius=o.trust_region.radius or None,

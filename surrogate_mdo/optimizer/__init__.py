@@ -13,10 +13,12 @@ then per cycle one GP per objective and constraint (``surrogate``), whose kernel
 two anisotropic Matérns so that what a GP learns about some inputs carries over to regions of
 the others it has not seen (``GP.kernel``), all fitted side by side with BLAS pinned to one
 thread (the same archive on any machine); NSGA-II on their predictions (``search``, on arrays)
-inside a trust region around the true non-dominated designs, and q = ``batch_size`` infill
-points chosen by greedy hypervolume improvement of the predicted mean, in a box that spans the
-non-dominated set of the true front and the predicted candidates, with a duplicate-distance rule
-(``infill``), until ``budget`` true evaluations are spent. The trust region's radius doubles for
+inside a trust region around the true non-dominated designs, its candidates then polished onto
+the predicted front by a compass search (``polish``), and q = ``batch_size`` infill points chosen
+by greedy hypervolume improvement of the predicted mean, in a box that spans the non-dominated
+set of the true front and the predicted candidates, a prediction beyond the front's ideal
+credited only as far as its mean + sd reaches (``infill.credited``), with a duplicate-distance
+rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius doubles for
 each recent batch the GPs predicted accurately and halves for each they did not, up to the whole
 box (``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers
 rather than trusted from the GPs' own standard deviations. On a constrained problem 5 picks of

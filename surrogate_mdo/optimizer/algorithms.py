@@ -23,11 +23,16 @@ from .archive import Proposal
 from .evaluated import Evaluated, cycle_rng
 from .infill import free_picks, select_infill, space_filling
 from .progress import FIT, SEARCH, ProgressEvent, Reporter, silent
+from .polish import polish
 from .search import nsga2
 from .model_choice import batch_scores, choose
 from .gp import GPSettings
 from .settings import GP, Infill, TrustRegion
 from .surrogate import SurrogateSet, output_keys
+
+
+# the compass search's first step and the step below which it stops (unit cube)
+POLISH_STEP, POLISH_MIN_STEP = 0.05, 1e-5
 
 
 def latin_hypercube(n: int, d: int, rng: np.random.Generator) -> np.ndarray:
@@ -81,6 +86,13 @@ class SurrogateNSGA2:
     batch_size  true evaluations per cycle after the initial design (q)
     pop_size, generations   NSGA-II on the surrogates, per cycle (and per search: a constrained
                 problem has two, see ``Infill.unconstrained_picks``)
+    polish_rounds  rounds of the compass search that polishes the search's candidates onto the
+                predicted front (``polish``; 0: none). On DTLZ2 (seeds 0-2, 200 evaluations) the
+                non-dominated designs kept a distance g of 5-8e-3 from the front without it; with
+                it and ``infill.credited`` 0.931 / 0.930 / 0.924 of HV* (0.913 / 0.917 / 0.911
+                with the credit rule alone, 0.922 / 0.906 / 0.905 with the polish alone, 0.900
+                with neither); 60 rounds from a step of 0.05 down to 1e-5 (30 rounds to 1e-3:
+                ZDT1 0.9932 / 0.9928 against 0.9940 / 0.9933)
     gp, trust_region, infill   the settings of the surrogates, of where the search may go, and of
                 how the batch is chosen (``settings``)
     """
@@ -89,6 +101,7 @@ class SurrogateNSGA2:
     batch_size: int = 10
     pop_size: int = 100
     generations: int = 50
+    polish_rounds: int = 60
     gp: GP = field(default_factory=GP)
     trust_region: TrustRegion = field(default_factory=TrustRegion)
     infill: Infill = field(default_factory=Infill)
@@ -197,6 +210,8 @@ class SurrogateNSGA2:
         f = surrogate_objective(s, self.problem.n_obj, n_constr, self.infill.beta, TrustRegion.MAX_RELATIVE_SD, centres, radius)
         start = s.to_unit(self._initial_population(s, elite if seed_with_elite else elite[:0], rng, centres, radius))
         U, _, _ = nsga2(lambda V: f(V)[:2], start, self.pop_size, self.generations, rng, on_generation)
+        if self.polish_rounds:
+            U = polish(lambda V: f(V)[:2], U, POLISH_STEP, POLISH_MIN_STEP, self.polish_rounds)
         return s.from_unit(U), f(U)[2]
 
     def _fill(self, s: SurrogateSet, elite, n_constr: int, radius, U_seen, n: int, rng) -> np.ndarray:

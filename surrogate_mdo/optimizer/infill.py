@@ -49,6 +49,20 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True)
     return lambda F: (F - lo) / span
 
 
+def credited(target: np.ndarray, mu_f: np.ndarray, sd_f: np.ndarray, front_F: np.ndarray) -> np.ndarray:
+    """The objectives a candidate is credited with: ``target``, except that a prediction beyond
+    the true front's ideal in an objective counts only as far as its pessimistic bound mu + sd
+    goes beyond it. A GP undershoots where an objective is bounded below: on DTLZ2 it predicted
+    f1 = -0.04 +- 0.06 at the front's corner (truth 0), which made designs of f3 = 1.7 look
+    non-dominated, stretched the hypervolume box to them, and took half of each late batch (their
+    distance g 0.1-0.8 from the front). A real extension, as of ZDT3's lost first patch in f1 = x1,
+    is predicted with an sd far below its reach and keeps its credit."""
+    if len(front_F) == 0:
+        return target
+    ideal = np.min(front_F, axis=0)
+    return np.where(target < ideal, np.maximum(target, np.minimum(mu_f + sd_f, ideal)), target)
+
+
 def select_infill(
     criterion: str,
     U_cand: np.ndarray,
@@ -76,7 +90,7 @@ def select_infill(
     violation = np.sum(np.maximum(G_cand, 0.0), axis=1)
     feasible = violation <= 0.0
     lcb = mu_f - beta * sd_f
-    target = lcb if criterion == "hvi_lcb" else mu_f
+    target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
     norm = _normaliser(front_F, target[feasible] if feasible.any() else target, union_box)
     T = norm(target)
     P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
