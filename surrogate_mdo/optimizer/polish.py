@@ -13,11 +13,9 @@ predictions say is better, so the infill's choice among them is unchanged in kin
 
 from __future__ import annotations
 
-from typing import Callable
-
 import numpy as np
 
-Evaluate = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]  # unit-cube X -> (F, violation)
+from .search import Evaluate
 
 
 def polish(evaluate: Evaluate, U: np.ndarray, step: float, min_step: float, max_rounds: int) -> np.ndarray:
