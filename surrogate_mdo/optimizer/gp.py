@@ -24,12 +24,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_triangular
 from scipy.optimize import minimize as scipy_minimize
-from scipy.spatial.distance import cdist
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import ConstantKernel, DotProduct, Exponentiation, Matern, WhiteKernel
 
 from .likelihood import negative_log_marginal_likelihood
+from .matern import add_matern52
 
 GP_KERNELS = ("matern", "matern+matern", "matern+quadratic")
 
@@ -78,7 +78,7 @@ class _Posterior:
         n_matern = 2 if kernel == "matern+matern" else 1
         self.X = X
         self.parts = [(theta[m * (d + 1)], theta[m * (d + 1) + 1: (m + 1) * (d + 1)]) for m in range(n_matern)]
-        self._scaled = [X / ls for _, ls in self.parts]
+        self._scaled = [np.ascontiguousarray(X / ls) for _, ls in self.parts]
         self.quadratic = (theta[d + 1], theta[d + 2] ** 2) if kernel == "matern+quadratic" else None
         self.noise = theta[-1]
         self.alpha = gp.alpha_
@@ -97,8 +97,7 @@ class _Posterior:
         K = np.zeros((len(U), len(self.alpha)))
         prior = np.full(len(U), self.noise)
         for (c, ls), A in zip(self.parts, self._scaled):
-            r = np.sqrt(5.0) * cdist(U / ls, A)
-            K += c * (1.0 + r + r**2 / 3.0) * np.exp(-r)
+            add_matern52(K, np.ascontiguousarray(U / ls), A, float(c))
             prior += c
         if self.quadratic is not None:
             c_t, s0_sq = self.quadratic

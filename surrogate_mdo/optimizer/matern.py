@@ -1,0 +1,33 @@
+"""The Matérn-5/2 cross-kernel between search designs and training inputs, compiled.
+
+The surrogate search spends nearly all of its time here: on the launcher (14 outputs, 300
+training points) NSGA-II and the polish evaluate about 10^5 designs per cycle, and the numpy
+form (``cdist``, then five elementwise passes over the m x n matrix) cost 110 of a cycle's
+125 s. One compiled pass per element computes the same kernel without the temporaries. Each
+element is computed alone, in a fixed order, so the result does not depend on the machine's
+thread count.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from surrogate_mdo.jit import njit
+
+
+@njit
+def add_matern52(K: np.ndarray, U: np.ndarray, A: np.ndarray, amplitude: float) -> None:
+    """K[i, j] += amplitude * (1 + r + r^2/3) exp(-r), r = sqrt(5) |U[i] - A[j]|, for inputs
+    already divided by the length scales."""
+    m, n, d = U.shape[0], A.shape[0], U.shape[1]
+    root5 = math.sqrt(5.0)
+    for i in range(m):
+        for j in range(n):
+            s = 0.0
+            for k in range(d):
+                t = U[i, k] - A[j, k]
+                s += t * t
+            r = root5 * math.sqrt(s)
+            K[i, j] += amplitude * (1.0 + r + r * r / 3.0) * math.exp(-r)
