@@ -30,13 +30,10 @@ def compiled_matern52(U: np.ndarray, A: np.ndarray, amplitude: float) -> np.ndar
     return K
 
 
-def _best_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+def _seconds(fn) -> float:
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
 
 
 def main() -> None:
@@ -55,8 +52,8 @@ def main() -> None:
         # alternate the two, so that a change of machine load falls on both alike
         t_np, t_jit = [], []
         for _ in range(5):
-            t_np.append(_best_time(lambda: numpy_matern52(U, A, 1.3), 1))
-            t_jit.append(_best_time(lambda: compiled_matern52(U, A, 1.3), 1))
+            t_np.append(_seconds(lambda: numpy_matern52(U, A, 1.3)))
+            t_jit.append(_seconds(lambda: compiled_matern52(U, A, 1.3)))
         a, b = min(t_np), min(t_jit)
         print(f"| {m} | {n} | {1e3 * a:.1f} | {1e3 * b:.1f} | {a / b:.2f} | {diff:.1e} |")
 
