@@ -14,14 +14,13 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.spatial.distance import cdist
-
-from surrogate_mdo.optimizer.matern import add_matern52
+from surrogate_mdo.optimizer.matern import add_matern52, add_matern52_numpy
 
 
 def numpy_matern52(U: np.ndarray, A: np.ndarray, amplitude: float) -> np.ndarray:
-    r = np.sqrt(5.0) * cdist(U, A)
-    return amplitude * (1.0 + r + r**2 / 3.0) * np.exp(-r)
+    K = np.zeros((len(U), len(A)))
+    add_matern52_numpy(K, U, A, amplitude)
+    return K
 
 
 def compiled_matern52(U: np.ndarray, A: np.ndarray, amplitude: float) -> np.ndarray:

@@ -5,7 +5,8 @@ training points) NSGA-II and the polish evaluate about 10^5 designs per cycle, a
 form (``cdist``, then five elementwise passes over the m x n matrix) cost 110 of a cycle's
 125 s. One compiled pass per element computes the same kernel without the temporaries. Each
 element is computed alone, in a fixed order, so the result does not depend on the machine's
-thread count.
+thread count. With ``SURROGATE_MDO_NOJIT=1`` the numpy form runs instead, since the loops
+uncompiled would take minutes per search.
 """
 
 from __future__ import annotations
@@ -14,7 +15,9 @@ import math
 
 import numpy as np
 
-from surrogate_mdo.jit import njit
+from scipy.spatial.distance import cdist
+
+from surrogate_mdo.jit import JIT_ENABLED, njit
 
 
 @njit
@@ -31,3 +34,12 @@ def add_matern52(K: np.ndarray, U: np.ndarray, A: np.ndarray, amplitude: float) 
                 s += t * t
             r = root5 * math.sqrt(s)
             K[i, j] += amplitude * (1.0 + r + r * r / 3.0) * math.exp(-r)
+
+
+def add_matern52_numpy(K: np.ndarray, U: np.ndarray, A: np.ndarray, amplitude: float) -> None:
+    r = np.sqrt(5.0) * cdist(U, A)
+    K += amplitude * (1.0 + r + r**2 / 3.0) * np.exp(-r)
+
+
+if not JIT_ENABLED:
+    add_matern52 = add_matern52_numpy  # noqa: F811
