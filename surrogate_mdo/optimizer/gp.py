@@ -33,6 +33,14 @@ from .matern import add_matern52
 
 GP_KERNELS = ("matern", "matern+matern", "matern+quadratic")
 
+# L-BFGS-B stops once an iteration improves the negative log likelihood by less than this
+# fraction of it (SciPy's default, 2.2e-9, ran most searches to the iteration cap). On nine
+# launcher outputs at 200 points a search from the default start then took a median of 55
+# likelihood evaluations instead of 108, and ended within 0.6 nats of the default's optimum.
+# With it the launcher's study (seed 1, 300 evaluations) ran in 0.68x the wall time; over the
+# protocol's 10 seeds the medians moved by at most 0.002 (docs/optimizer.md).
+LIKELIHOOD_FTOL = 1e-6
+
 
 @dataclass(frozen=True)
 class GPSettings:
@@ -120,7 +128,8 @@ class OutputGP:
         # (experiments/bench_gp_likelihood.py)
         X, z = self._fit_data
         res = scipy_minimize(negative_log_marginal_likelihood, initial_theta, args=(X, z, self.settings.kernel),
-                             method="L-BFGS-B", jac=True, bounds=bounds, options={"maxiter": self.settings.max_iter})
+                             method="L-BFGS-B", jac=True, bounds=bounds,
+                             options={"maxiter": self.settings.max_iter, "ftol": LIKELIHOOD_FTOL})
         return res.x, res.fun
 
     def fit(self, X: np.ndarray, y: np.ndarray, rng: np.random.Generator, warm_theta=None) -> list[float]:
