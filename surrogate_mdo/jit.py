@@ -55,8 +55,12 @@ if JIT_ENABLED:
 
     numba.config.CACHE_DIR = str(cache_dir())
 
-    def njit(fn):
-        return numba.njit(cache=True, nogil=True)(fn)
+    def njit(fn=None, *, inline: bool = False):
+        """Compile ``fn``; ``inline=True`` inlines it into its compiled callers, for a small
+        helper inside a hot loop (a call there cost the loop its vectorisation)."""
+        def compile_(f):
+            return numba.njit(cache=True, nogil=True, inline="always" if inline else "never")(f)
+        return compile_ if fn is None else compile_(fn)
 else:
-    def njit(fn):
-        return fn
+    def njit(fn=None, *, inline: bool = False):
+        return (lambda f: f) if fn is None else fn

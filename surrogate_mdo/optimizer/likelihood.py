@@ -31,6 +31,8 @@ from scipy.spatial.distance import pdist, squareform
 
 from surrogate_mdo.jit import JIT_ENABLED, njit
 
+from .matern import root5_distance
+
 JITTER = 1e-10  # GaussianProcessRegressor's default alpha, added to the diagonal
 
 
@@ -40,18 +42,12 @@ def matern52_terms(A: np.ndarray, amplitude: float, K: np.ndarray, K_m: np.ndarr
     K_m = amplitude (1 + s + s^2/3) exp(-s), the Matérn's Gram matrix (also added to K), and
     per_sq = 5/3 amplitude (1 + s) exp(-s), its derivative in log l_k per (a_ik - a_jk)^2.
     Each pair is computed once, in a fixed order, and mirrored."""
-    n, d = A.shape
-    root5 = math.sqrt(5.0)
-    for i in range(n):
+    for i in range(A.shape[0]):
         K_m[i, i] = amplitude
         per_sq[i, i] = 5.0 / 3.0 * amplitude
         K[i, i] += amplitude
         for j in range(i):
-            s = 0.0
-            for k in range(d):
-                t = A[i, k] - A[j, k]
-                s += t * t
-            r = root5 * math.sqrt(s)
+            r = root5_distance(A, i, A, j)
             e = math.exp(-r)
             km = amplitude * (1.0 + r + r * r / 3.0) * e
             pm = 5.0 / 3.0 * amplitude * (1.0 + r) * e

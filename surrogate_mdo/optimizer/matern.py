@@ -20,19 +20,23 @@ from scipy.spatial.distance import cdist
 from surrogate_mdo.jit import JIT_ENABLED, njit
 
 
+@njit(inline=True)
+def root5_distance(U: np.ndarray, i: int, A: np.ndarray, j: int) -> float:
+    """sqrt(5) |U[i] - A[j]|, the Matérn-5/2's scaled distance, summed in a fixed order."""
+    s = 0.0
+    for k in range(U.shape[1]):
+        t = U[i, k] - A[j, k]
+        s += t * t
+    return math.sqrt(5.0) * math.sqrt(s)
+
+
 @njit
 def add_matern52(K: np.ndarray, U: np.ndarray, A: np.ndarray, amplitude: float) -> None:
     """K[i, j] += amplitude * (1 + r + r^2/3) exp(-r), r = sqrt(5) |U[i] - A[j]|, for inputs
     already divided by the length scales."""
-    m, n, d = U.shape[0], A.shape[0], U.shape[1]
-    root5 = math.sqrt(5.0)
-    for i in range(m):
-        for j in range(n):
-            s = 0.0
-            for k in range(d):
-                t = U[i, k] - A[j, k]
-                s += t * t
-            r = root5 * math.sqrt(s)
+    for i in range(U.shape[0]):
+        for j in range(A.shape[0]):
+            r = root5_distance(U, i, A, j)
             K[i, j] += amplitude * (1.0 + r + r * r / 3.0) * math.exp(-r)
 
 
