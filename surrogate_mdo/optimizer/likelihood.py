@@ -11,10 +11,10 @@ log l_k is 1/2 sum_ij W_ij dK_ij = sum_i a_ik^2 s_i - a_k^T P a_k, where a_k = x
 P = W o (5/3 c (1 + sqrt5 r) exp(-sqrt5 r)) and s = P 1: two matrix products instead of a
 tensor of n^2 d elements, which stops fitting in cache at a few hundred points.
 
-The likelihood search calls this a few hundred times per output and cycle, and it was 3/4 of
-the launcher's wall time. Two parts dominated at 200 points: the Matérn terms (a distance
-matrix, then six elementwise passes, 2.9 of 4.9 ms per call) and the inverse of K by solving
-against the identity (1.4 ms). The terms are now one compiled pass over the pairs
+The likelihood search calls this a few hundred times per output and cycle, and the fit was 3/4
+of the launcher's wall time. Two parts dominated each call: the Matérn terms (a distance matrix,
+then six elementwise passes) and the inverse of K by solving against the identity. The terms
+are now one compiled pass over the pairs
 (``matern52_terms``), and the inverse comes from the Cholesky factor by LAPACK's ``potri``
 (experiments/bench_gp_likelihood.py times both forms side by side). ``compiled=False``, the
 default with ``SURROGATE_MDO_NOJIT=1``, runs the former numpy form with the inverse by solving.
@@ -115,11 +115,11 @@ def negative_log_marginal_likelihood(theta: np.ndarray, X: np.ndarray, z: np.nda
     K[np.diag_indices(n)] += noise + JITTER
     try:
         L = cholesky(K, lower=True, check_finite=False)
+        alpha = cho_solve((L, True), z, check_finite=False)
+        W = w_matrix(L, alpha)
     except LinAlgError:
         return np.inf, np.zeros_like(theta)
-    alpha = cho_solve((L, True), z, check_finite=False)
     lml = -0.5 * z @ alpha - np.log(np.diag(L)).sum() - 0.5 * n * np.log(2.0 * np.pi)
-    W = w_matrix(L, alpha)
     grad = []
     for A, K_m, per_sq_distance in materns:
         P = W * per_sq_distance
