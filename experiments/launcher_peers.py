@@ -26,7 +26,9 @@ import pandas as pd
 from pymoo.core.problem import Problem
 
 from surrogate_mdo.experiment import load_experiment
-from surrogate_mdo.optimizer import hypervolume, non_dominated
+from surrogate_mdo.optimizer import hypervolume
+from surrogate_mdo.optimizer.algorithms import default_n_initial
+from surrogate_mdo.optimizer.hv import feasible_mask
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from optimizer_peers import PEERS, available, run_peer  # noqa: E402
@@ -39,7 +41,7 @@ class ImputedProblem(Problem):
 
     def __init__(self, problem):
         self.inner = problem
-        self.failed: list[bool] = []
+        self.status: list[str] = []   # "ok" or "failed", in evaluation order
         self.worst = None
         super().__init__(n_var=problem.n_var, n_obj=problem.n_obj, n_ieq_constr=problem.n_ieq_constr,
                          xl=problem.xl, xu=problem.xu)
@@ -55,14 +57,12 @@ class ImputedProblem(Problem):
         fill = np.zeros(Y.shape[1]) if self.worst is None else self.worst.copy()
         fill[self.n_obj:] = np.maximum(fill[self.n_obj:], 1.0)
         Y[bad] = fill
-        self.failed.extend(bad.tolist())
+        self.status.extend("failed" if b else "ok" for b in bad)
         out["F"], out["G"] = Y[:, : self.n_obj], Y[:, self.n_obj:]
 
 
-def hv_at(F, G, failed, n, ref, hv_ref) -> float:
-    feasible = ~np.asarray(failed[:n]) & np.all(G[:n] <= 0, axis=1)
-    front = F[:n][feasible]
-    return hypervolume(front[non_dominated(front)], ref) / hv_ref if len(front) else 0.0
+def hv_at(F, G, status, n, ref, hv_ref) -> float:
+    return hypervolume(F[:n][feasible_mask(G[:n], np.asarray(status[:n]))], ref) / hv_ref
 
 
 def main() -> None:
@@ -90,12 +90,12 @@ def main() -> None:
             if (peer, seed) in done:
                 continue
             problem = ImputedProblem(exp.problem())
-            n0 = 2 * (problem.n_var + 1)
+            n0 = default_n_initial(problem.n_var)
             t0 = time.perf_counter()
             trace = run_peer(peer, problem, args.budget, n0, exp.algorithm().batch_size, seed, ref)
             wall = time.perf_counter() - t0
-            row = {"peer": peer, "seed": seed, "wall_time_s": wall, "n_failed": int(np.sum(problem.failed[: args.budget])),
-                   **{f"hv@{n}": hv_at(trace.F, trace.G, problem.failed, n, ref, hv_ref) for n in CHECKPOINTS}}
+            row = {"peer": peer, "seed": seed, "wall_time_s": wall, "n_failed": problem.status[: args.budget].count("failed"),
+                   **{f"hv@{n}": hv_at(trace.F, trace.G, problem.status, n, ref, hv_ref) for n in CHECKPOINTS}}
             rows.append(row)
             pd.DataFrame(rows).to_csv(runs_path, index=False)
             print(json.dumps(row), flush=True)

@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass, field
 
 from surrogate_mdo.errors import DesignError
+from surrogate_mdo.flight.earth import STANDARD_GRAVITY_MPS2
 from surrogate_mdo.inputs import Design, Mission
 from surrogate_mdo.inputs.design import VARIABLES
 
@@ -172,7 +173,7 @@ def _evaluate(design: Design, mission: Mission, reusable: bool, histories: bool)
         diameter_m=launcher.diameter_m, length_to_diameter=launcher.length_to_diameter,
         stage1_dry_mass_kg=s1.dry_mass_kg, stage2_dry_mass_kg=s2.dry_mass_kg,
         stage1_inert_ratio=s1.inert_ratio, stage2_inert_ratio=s2.inert_ratio,
-        liftoff_thrust_to_weight=s1.engine.thrust_sl_n / (launcher.glom_kg * 9.80665),
+        liftoff_thrust_to_weight=s1.engine.thrust_sl_n / (launcher.glom_kg * STANDARD_GRAVITY_MPS2),
         stage1_exit_pressure_ratio=float(s1.engine.performance.exit_pressure_pa)
         / float(atmosphere(mission.launch_site.altitude_m)[1]),
         stage1_separation_pressure_ratio=float(separation_pressure_ratio(
@@ -240,4 +241,4 @@ def reserve_delta_v_mps(isp_s: float, mass_kg: float, propellant_kg: float) -> f
     """The velocity change that ``propellant_kg`` left in a stage of ``mass_kg`` (that propellant
     included) could still give it (Tsiolkovsky): a flight-performance reserve in the unit a
     launcher designer budgets it in."""
-    return float(isp_s * 9.80665 * math.log(mass_kg / (mass_kg - propellant_kg)))
+    return float(isp_s * STANDARD_GRAVITY_MPS2 * math.log(mass_kg / (mass_kg - propellant_kg)))
