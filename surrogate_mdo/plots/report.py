@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from surrogate_mdo.plots import study as sp
+from surrogate_mdo.plots.parallel import plot_parallel_coordinates
 from surrogate_mdo.plots import vehicle as vp
 from surrogate_mdo.plots.flight import mission_limits, plot_flight
 from surrogate_mdo.plots.side_view import plot_side_view
@@ -51,9 +52,9 @@ def write_plots(run_dir: str | Path, note=None) -> list[Path]:
                                            highlight=highlight))
     bounds = {n: (float(problem.xl[i]), float(problem.xu[i])) for i, n in enumerate(problem.variables)}
     units = {v.name: v.unit for v in exp.space.variables}
-    paths.append(sp.plot_parallel_coordinates(pareto, list(problem.variables),
-                                              run_dir / "parallel_coordinates.png",
-                                              bounds=bounds, units=units, highlight=highlight))
+    paths.append(plot_parallel_coordinates(pareto, list(problem.variables),
+                                           run_dir / "parallel_coordinates.png",
+                                           bounds=bounds, units=units, highlight=highlight))
     archived = evaluations[evaluations["pareto"]].index
     for label, row in highlight.items():
         x = pareto.loc[row, list(problem.variables)].to_numpy(float)

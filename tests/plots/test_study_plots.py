@@ -11,6 +11,7 @@ import pytest
 from PIL import Image
 
 from surrogate_mdo.plots import study as sp
+from surrogate_mdo.plots.parallel import plot_parallel_coordinates
 
 OBJ3 = ("payload_kg", "cost_per_launch_musd", "touchdown_speed_mps")
 OBJ2 = ("payload_kg", "cost_per_launch_musd")
@@ -166,7 +167,7 @@ def test_all_study_plots_on_a_three_objective_front(study_frames, tmp_path):
     paths = [
         sp.plot_front_3d(pareto, tmp_path / "f3d.png", all_feasible=feasible, highlight=h),
         sp.plot_front_projections(pareto, tmp_path / "proj.png", all_feasible=feasible, highlight=h),
-        sp.plot_parallel_coordinates(pareto, VARIABLES, tmp_path / "pc.png", bounds=BOUNDS,
+        plot_parallel_coordinates(pareto, VARIABLES, tmp_path / "pc.png", bounds=BOUNDS,
                                      units=UNITS, highlight=h),
         sp.plot_hypervolume(history, tmp_path / "hv.png", others={"NSGA-II": other}),
         sp.plot_hypervolume_bands({"SA": [history, other], "NSGA-II": [other]},
@@ -182,7 +183,7 @@ def test_plots_handle_one_design_and_two_objectives(tmp_path):
     h = sp.choose_highlights(one)
     assert_png(sp.plot_front_3d(one, tmp_path / "a.png", highlight=h))
     assert_png(sp.plot_front_projections(one, tmp_path / "b.png", highlight=h))
-    assert_png(sp.plot_parallel_coordinates(one, ["diameter_m"], tmp_path / "c.png"))
+    assert_png(plot_parallel_coordinates(one, ["diameter_m"], tmp_path / "c.png"))
     two_obj = natural(np.array([[0.0, 1.0], [0.3, 0.2], [1.0, 0.0]]))
     h2 = sp.choose_highlights(two_obj, OBJ2, ("max", "min"))
     assert_png(sp.plot_front_3d(two_obj, tmp_path / "d.png", objectives=OBJ2, highlight=h2))
