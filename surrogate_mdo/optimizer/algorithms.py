@@ -127,9 +127,11 @@ class SurrogateNSGA2:
     def config(self) -> dict:
         return {"name": type(self).__name__, **{k: v for k, v in asdict(self).items() if k != "stateful"}}
 
-    def start(self, problem, seed: int, report: Reporter = silent) -> None:
-        """``report`` receives the "fit" (output k of K) and "search" (generation) events."""
+    def start(self, problem, seed: int, report: Reporter = silent, ref_point=None) -> None:
+        """``report`` receives the "fit" (output k of K) and "search" (generation) events;
+        ``ref_point`` is the run's hypervolume reference point, if it has one (``Infill.hv_box``)."""
         self.problem = problem
+        self.ref_point = None if ref_point is None else np.asarray(ref_point, float)
         self.n0 = self.n_initial or default_n_initial(problem.n_var)
         self.report = report
 
@@ -181,7 +183,8 @@ class SurrogateNSGA2:
             U_seen = np.vstack([s.to_unit(seen.X), *picks])
             chosen = select_infill(infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
                                    G_cand, front_F, U_seen, n_picks, self.infill.beta, Infill.MIN_DISTANCE, rng,
-                                   union_box=self.infill.hv_box == "union")
+                                   union_box=self.infill.hv_box != "front",
+                                   ref_point=self.ref_point if self.infill.hv_box == "run" else None)
             if len(chosen) < n_picks:
                 U_seen = np.vstack([U_seen, chosen])
                 chosen = np.vstack([chosen, self._fill(s, elite, n_constr, radius, U_seen, n_picks - len(chosen), rng)])
@@ -321,7 +324,7 @@ class LHSBaseline:
     def config(self) -> dict:
         return {"name": type(self).__name__}
 
-    def start(self, problem, seed: int, report: Reporter = silent) -> None:
+    def start(self, problem, seed: int, report: Reporter = silent, ref_point=None) -> None:
         self.problem = problem
 
     def batch(self, cycle: int) -> int:
@@ -346,7 +349,7 @@ class NSGA2Baseline:
     def config(self) -> dict:
         return {"name": type(self).__name__, "pop_size": self.pop_size, "n_offsprings": self.n_offsprings}
 
-    def start(self, problem, seed: int, report: Reporter = silent) -> None:
+    def start(self, problem, seed: int, report: Reporter = silent, ref_point=None) -> None:
         self.problem = problem
         self._algo = NSGA2(pop_size=self.pop_size, n_offsprings=self.n_offsprings, sampling=LHS())
         self._algo.setup(problem, seed=cycle_rng(seed, -1), termination=("n_gen", 10**9))

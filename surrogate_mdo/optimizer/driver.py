@@ -110,6 +110,8 @@ def optimize(
     callback  called with each cycle's complete history row, in cycle order, once the cycle's
               evaluations are all in (on resume also for the cycles completed before the stop).
     ref_point reference point of the hypervolume in the history; None: worst initial objectives + 10 %.
+              A given one is also the algorithm's (``SurrogateNSGA2`` ranks its picks by the
+              hypervolume gain there) and part of the run's identity.
     progress  called with a ``ProgressEvent`` during each phase (see ``progress``).
     identity  JSON-able description of what else the run depends on (input files, code version):
               archived with the run, and a resume with a different one is refused.
@@ -124,6 +126,8 @@ def optimize(
             "algorithm": algorithm.config()}
     if identity is not None:
         meta["identity"] = identity
+    if ref_point is not None:  # the surrogate infill ranks its picks by the hypervolume at this point
+        meta["ref_point"] = [float(v) for v in np.asarray(ref_point, float)]
     arch = Archive(archive)
     owns_executor = not hasattr(executor, "run")
     ex = None
@@ -131,7 +135,7 @@ def optimize(
     try:
         arch.check_or_set_meta(meta, overwrite=overwrite_identity)
         ex = make_executor(executor)
-        algorithm.start(problem, seed, report=report)
+        algorithm.start(problem, seed, report=report, ref_point=ref)
         # The bookkeeping of a cycle reads only that cycle's evaluations and keeps the feasible
         # non-dominated set, so it costs in proportion to the batch and the front, not the archive.
         cycle, warm, front = 0, None, np.zeros((0, problem.n_obj))

@@ -33,12 +33,14 @@ from .hv import hypervolume, non_dominated
 INFILL_CRITERIA = ("hvi_lcb", "spread")
 
 
-def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True):
-    """Objectives scaled so that the hypervolume's reference point is 1.1 in each: from the ideal
-    of the front and candidates to the nadir of the non-dominated set of both (``union_box``) or
-    of the true front alone. With the true front's nadir, a candidate that would restore a lost
-    part of the front beyond it (ZDT3's first patch, whose f2 reaches 1 while the rest of the
-    front stays below 0.6) lies outside the box and gains nothing, so the patch stays lost."""
+def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True, ref_point=None):
+    """Objectives scaled so that the hypervolume's reference point is 1.1 in each, from the ideal
+    of the front and candidates. The reference point is the run's own (``ref_point``) where it
+    lies beyond that ideal; otherwise 1.1 x the extent to the nadir of the non-dominated set of
+    front and candidates (``union_box``) or of the true front alone. With the true front's nadir,
+    a candidate that would restore a lost part of the front beyond it (ZDT3's first patch, whose f2
+    reaches 1 while the rest of the front stays below 0.6) lies outside the box and gains nothing,
+    so the patch stays lost."""
     both = np.vstack([front_F, cand_F])
     lo = np.min(both, axis=0)
     if union_box and len(both):
@@ -46,6 +48,9 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True)
     else:
         hi = np.max(front_F if len(front_F) else cand_F, axis=0)
     span = np.where(hi - lo > 1e-12, hi - lo, 1.0)
+    if ref_point is not None:
+        given = (np.asarray(ref_point, float) - lo) / 1.1
+        span = np.where(given > 1e-12, given, span)
     return lambda F: (F - lo) / span
 
 
@@ -76,10 +81,12 @@ def select_infill(
     min_distance: float,
     rng: np.random.Generator,
     union_box: bool = True,
+    ref_point: np.ndarray | None = None,
 ) -> np.ndarray:
     """Unit-cube designs of the q picks. mu_f, sd_f: predicted objectives; G_cand: the surrogate
     search's constraints at the candidates (<= 0 predicted feasible); front_F: the true feasible
-    non-dominated objectives; U_seen: every design already proposed (unit cube)."""
+    non-dominated objectives; U_seen: every design already proposed (unit cube); ref_point: the
+    run's hypervolume reference point, or None (``_normaliser``)."""
     if criterion not in INFILL_CRITERIA:
         raise ValueError(f"unknown infill criterion {criterion!r}; choose from {INFILL_CRITERIA}")
     d = U_cand.shape[1]
@@ -91,7 +98,7 @@ def select_infill(
     feasible = violation <= 0.0
     lcb = mu_f - beta * sd_f
     target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
-    norm = _normaliser(front_F, target[feasible] if feasible.any() else target, union_box)
+    norm = _normaliser(front_F, target[feasible] if feasible.any() else target, union_box, ref_point)
     T = norm(target)
     P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
     ref = np.full(mu_f.shape[1], 1.1)

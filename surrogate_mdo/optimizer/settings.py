@@ -14,6 +14,8 @@ from .gp import GP_KERNELS
 from .infill import INFILL_CRITERIA
 from .surrogate import MODEL_FAMILIES
 
+HV_BOXES = ("run", "union", "front")
+
 
 @dataclass(frozen=True)
 class GP:
@@ -150,14 +152,14 @@ class Infill:
     beta: float = 0.0
     unconstrained_picks: int = 5
     unconstrained_criterion: str = "spread"
-    hv_box: str = "union"
+    hv_box: str = "run"
 
     def __post_init__(self):
         for name in ("criterion", "unconstrained_criterion"):
             if getattr(self, name) not in INFILL_CRITERIA:
                 raise ValueError(f"unknown infill {name} {getattr(self, name)!r}; choose from {INFILL_CRITERIA}")
-        if self.hv_box not in ("front", "union"):
-            raise ValueError(f"unknown hv_box {self.hv_box!r}; choose 'front' or 'union'")
+        if self.hv_box not in HV_BOXES:
+            raise ValueError(f"unknown hv_box {self.hv_box!r}; choose from {HV_BOXES}")
         if self.beta < 0 or self.unconstrained_picks < 0:
             raise ValueError("infill beta and unconstrained_picks must be >= 0")
 

@@ -64,3 +64,24 @@ def test_space_filling_takes_predicted_feasible_designs_far_from_the_data_first(
     # farthest feasible first, each pick then counting as data; the near-duplicate of a pick is never
     # taken; the predicted-infeasible design only once the feasible ones are used up
     assert np.allclose(picks, pool[[3, 1, 0, 2]])
+
+
+def test_with_the_runs_reference_point_the_first_pick_gains_most_hypervolume_there():
+    """The picks are ranked by the hypervolume the run is judged by: far from the front in f2,
+    an extension beyond the front's f1 end is worth more there than one in its middle, which
+    the box of 1.1 x the front's extent ranks first."""
+    from surrogate_mdo.optimizer.hv import hypervolume
+
+    front = np.array([[0.0, 1.0], [0.5, 0.5], [1.0, 0.0]])
+    mu = np.array([[0.2, 0.2], [-0.15, 1.0]])  # the middle, and beyond the f1 end
+    U = np.array([[0.3, 0.3], [0.7, 0.7]])
+    none, seen = np.zeros((2, 0)), np.zeros((0, 2))
+    ref = np.array([1.2, 10.0])
+    gain = [hypervolume(np.vstack([front, m]), ref) - hypervolume(front, ref) for m in mu]
+    assert gain[1] > gain[0]
+    pick = select_infill("hvi_lcb", U, mu, np.zeros_like(mu), none, front, seen, 1, 0.0, 1e-3,
+                         np.random.default_rng(0), ref_point=ref)
+    assert np.allclose(pick[0], U[1])
+    boxed = select_infill("hvi_lcb", U, mu, np.zeros_like(mu), none, front, seen, 1, 0.0, 1e-3,
+                          np.random.default_rng(0))
+    assert np.allclose(boxed[0], U[0])
