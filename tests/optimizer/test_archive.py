@@ -60,6 +60,15 @@ def test_another_identity_is_refused(tmp_path):
         optimize(p, small_algorithm(), budget=8, seed=1, archive=tmp_path / "x.sqlite", identity={"mission": "b"})
 
 
+def test_the_reference_point_reaches_the_algorithm_and_another_one_is_refused(tmp_path):
+    p = Instrumented("zdt1", n_var=3)
+    alg = small_algorithm()
+    optimize(p, alg, budget=8, seed=1, archive=tmp_path / "x.sqlite", ref_point=[1.1, 9.0])
+    assert alg.ref_point.tolist() == [1.1, 9.0]
+    with pytest.raises(ArchiveError, match="another run: ref_point"):
+        optimize(p, small_algorithm(), budget=8, seed=1, archive=tmp_path / "x.sqlite", ref_point=[1.1, 8.0])
+
+
 @pytest.mark.parametrize("executor", ["serial", "process"])
 def test_each_evaluation_keeps_the_record_it_was_evaluated_with(tmp_path, executor):
     p = Instrumented("zdt1", n_var=3, with_record=True, fail_above=0.8)
