@@ -35,28 +35,36 @@ INFILL_CRITERIA = ("hvi_lcb", "spread")
 
 def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True, ref_point=None):
     """Objectives scaled so that the hypervolume's reference point is 1.1 in each, from the ideal
-    of the front and candidates: at 1.1 x the extent to the nadir of the non-dominated set of
-    front and candidates (``union_box``) or of the true front alone, or at the run's own reference
-    point (``ref_point``) in an objective where that lies farther.
+    of the front and candidates. The reference point is the run's own (``ref_point``) while some
+    candidate lies inside it; otherwise 1.1 x the extent to the nadir of the non-dominated set of
+    front and candidates (``union_box``) or of the true front alone.
+
+    The run's reference point weighs the ends of the front as the run is judged: the launcher's
+    lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
+    payload end holds most of its hypervolume, and a box of 1.1 x the front's extent gave that
+    end a sliver. Taking in each objective the farther of the two was no substitute: a candidate
+    predicted to crash (touchdown 500 m/s) but of the largest payload is non-dominated, stretched
+    the box's touchdown extent to it, and made the touchdown speeds of the designs that land
+    worth nothing (launcher seeds 1-4: 0.774 / 0.681 / 0.545 / 0.584 of the reference front's HV,
+    against 0.856 / 0.720 / 0.438 / 0.846 with the run's point). With no candidate inside the
+    run's point every gain would be 0 and the picks would fall back on uncertainty, as on
+    Kursawe's early fronts (its point is the true front's nadir + 10 %), so the box is used then.
 
     With the true front's nadir, a candidate that would restore a lost part of the front beyond
     it (ZDT3's first patch, whose f2 reaches 1 while the rest of the front stays below 0.6) lies
-    outside the box and gains nothing, so the patch stays lost. The run's reference point weighs
-    the ends of the front as the run is judged: the launcher's lies at twice the baseline's cost
-    and 30 x the front's touchdown speed, so the front's payload end holds most of its
-    hypervolume, and a box of 1.1 x the front's extent gave that end a sliver. A reference point
-    nearer than the box is not used: Kursawe's sits at the true front's nadir + 10 %, and early
-    fronts lying beyond it gain nothing there, so the picks fell back on uncertainty (seeds 0-3
-    ended at 0.339 / 0.074 / 0.213 / 0.984 of HV*, against 0.046 / 0.316 / 0.861 / 0.977)."""
+    outside the box and gains nothing, so the patch stays lost."""
     both = np.vstack([front_F, cand_F])
     lo = np.min(both, axis=0)
+    if ref_point is not None and len(cand_F):
+        ref = np.asarray(ref_point, float)
+        if np.all(ref > lo) and np.any(np.all(cand_F < ref, axis=1)):
+            span = (ref - lo) / 1.1
+            return lambda F: (F - lo) / span
     if union_box and len(both):
         hi = np.max(both[non_dominated(both)], axis=0)
     else:
         hi = np.max(front_F if len(front_F) else cand_F, axis=0)
     span = np.where(hi - lo > 1e-12, hi - lo, 1.0)
-    if ref_point is not None:
-        span = np.maximum(span, (np.asarray(ref_point, float) - lo) / 1.1)
     return lambda F: (F - lo) / span
 
 

@@ -85,3 +85,15 @@ def test_with_the_runs_reference_point_the_first_pick_gains_most_hypervolume_the
     boxed = select_infill("hvi_lcb", U, mu, np.zeros_like(mu), none, front, seen, 1, 0.0, 1e-3,
                           np.random.default_rng(0))
     assert np.allclose(boxed[0], U[0])
+
+
+def test_with_no_candidate_inside_the_runs_reference_point_the_box_ranks_them():
+    """Every candidate beyond the run's point would gain nothing there: the picks then follow the
+    box of the front and candidates, not the uncertainty."""
+    front = np.array([[5.0, 6.0], [6.0, 5.0]])
+    mu = np.array([[5.2, 5.2], [5.9, 5.9]])
+    U = np.array([[0.3, 0.3], [0.7, 0.7]])
+    sd = np.array([[0.0, 0.0], [1.0, 1.0]])  # the worse candidate is the more uncertain
+    pick = select_infill("hvi_lcb", U, mu, sd, np.zeros((2, 0)), front, np.zeros((0, 2)), 1, 0.0, 1e-3,
+                         np.random.default_rng(0), ref_point=np.array([5.1, 7.0]))
+    assert np.allclose(pick[0], U[0])
