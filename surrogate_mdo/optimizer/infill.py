@@ -42,11 +42,11 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True,
     The run's reference point weighs the ends of the front as the run is judged: the launcher's
     lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
     payload end holds most of its hypervolume, and a box of 1.1 x the front's extent gave that
-    end a sliver. Taking in each objective the farther of the two was no substitute: a candidate
-    predicted to crash (touchdown 500 m/s) but of the largest payload is non-dominated, stretched
-    the box's touchdown extent to it, and made the touchdown speeds of the designs that land
-    worth nothing (launcher seeds 1-4: 0.774 / 0.681 / 0.545 / 0.584 of the reference front's HV,
-    against 0.856 / 0.720 / 0.438 / 0.846 with the run's point). With no candidate inside the
+    end a sliver. Taking in each objective the farther of the two was no substitute (launcher
+    seeds 1-4: 0.774 / 0.681 / 0.545 / 0.584 of the reference front's HV,
+    against 0.856 / 0.720 / 0.438 / 0.846 with the run's point), perhaps because a candidate
+    predicted to crash (touchdown speeds of 40-990 m/s are common) but of a large payload is
+    non-dominated and stretches the box's touchdown extent far beyond 30 m/s. With no candidate inside the
     run's point every gain would be 0 and the picks would fall back on uncertainty, as on
     Kursawe's early fronts (its point is the true front's nadir + 10 %), so the box is used then.
 
