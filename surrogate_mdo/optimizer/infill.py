@@ -33,38 +33,30 @@ from .hv import hypervolume, non_dominated
 INFILL_CRITERIA = ("hvi_lcb", "spread")
 
 
-def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True, ref_point=None):
-    """Objectives scaled so that the hypervolume's reference point is 1.1 in each, from the ideal
-    of the front and candidates. The reference point is the run's own (``ref_point``) while some
-    candidate lies inside it; otherwise 1.1 x the extent to the nadir of the non-dominated set of
-    front and candidates (``union_box``) or of the true front alone.
-
-    The run's reference point weighs the ends of the front as the run is judged: the launcher's
-    lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
-    payload end holds most of its hypervolume, and a box of 1.1 x the front's extent gave that
-    end a sliver. Taking in each objective the farther of the two was no substitute (launcher
-    seeds 1-4: 0.774 / 0.681 / 0.545 / 0.584 of the reference front's HV,
-    against 0.856 / 0.720 / 0.438 / 0.846 with the run's point), perhaps because a candidate
-    predicted to crash (touchdown speeds of 40-990 m/s are common) but of a large payload is
-    non-dominated and stretches the box's touchdown extent far beyond 30 m/s. With no candidate inside the
-    run's point every gain would be 0 and the picks would fall back on uncertainty, as on
-    Kursawe's early fronts (its point is the true front's nadir + 10 %), so the box is used then.
-
-    With the true front's nadir, a candidate that would restore a lost part of the front beyond
-    it (ZDT3's first patch, whose f2 reaches 1 while the rest of the front stays below 0.6) lies
-    outside the box and gains nothing, so the patch stays lost."""
+def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True):
+    """Objectives scaled so that the hypervolume's reference point is 1.1 in each: from the ideal
+    of the front and candidates to the nadir of the non-dominated set of both (``union_box``) or
+    of the true front alone. With the true front's nadir, a candidate that would restore a lost
+    part of the front beyond it (ZDT3's first patch, whose f2 reaches 1 while the rest of the
+    front stays below 0.6) lies outside the box and gains nothing, so the patch stays lost."""
     both = np.vstack([front_F, cand_F])
     lo = np.min(both, axis=0)
-    if ref_point is not None and len(cand_F):
-        ref = np.asarray(ref_point, float)
-        if np.all(ref > lo) and np.any(np.all(cand_F < ref, axis=1)):
-            span = (ref - lo) / 1.1
-            return lambda F: (F - lo) / span
     if union_box and len(both):
         hi = np.max(both[non_dominated(both)], axis=0)
     else:
         hi = np.max(front_F if len(front_F) else cand_F, axis=0)
     span = np.where(hi - lo > 1e-12, hi - lo, 1.0)
+    return lambda F: (F - lo) / span
+
+
+def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarray):
+    """Objectives scaled so that the run's own reference point is 1.1 in each, from the ideal of
+    the front and candidates; None when that point does not lie beyond the ideal in every one."""
+    lo = np.min(np.vstack([front_F, cand_F]), axis=0)
+    ref = np.asarray(ref_point, float)
+    if not np.all(ref > lo):
+        return None
+    span = (ref - lo) / 1.1
     return lambda F: (F - lo) / span
 
 
@@ -100,7 +92,18 @@ def select_infill(
     """Unit-cube designs of the q picks. mu_f, sd_f: predicted objectives; G_cand: the surrogate
     search's constraints at the candidates (<= 0 predicted feasible); front_F: the true feasible
     non-dominated objectives; U_seen: every design already proposed (unit cube); ref_point: the
-    run's hypervolume reference point, or None (``_normaliser``)."""
+    run's hypervolume reference point, or None.
+
+    The run's reference point weighs the ends of the front as the run is judged: the launcher's
+    lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
+    payload end holds most of its hypervolume, and the box of 1.1 x the front's extent gave that
+    end a sliver (``_run_normaliser``). Where no candidate gains at the run's point, the box
+    ranks them: on Kursawe, whose point is its true front's nadir + 10 %, most early candidates
+    lie beyond it, and ranking those by uncertainty instead ended seeds 0-7 at a median of 0.259
+    of HV* (0.604 over ten seeds with the box alone). Taking, per objective, the farther of the
+    run's point and the box was no substitute on the launcher (seeds 1-4: 0.774 / 0.681 / 0.545 /
+    0.584 of the reference front's HV, against 0.856 / 0.720 / 0.438 / 0.846 at the run's
+    point)."""
     if criterion not in INFILL_CRITERIA:
         raise ValueError(f"unknown infill criterion {criterion!r}; choose from {INFILL_CRITERIA}")
     d = U_cand.shape[1]
@@ -112,11 +115,18 @@ def select_infill(
     feasible = violation <= 0.0
     lcb = mu_f - beta * sd_f
     target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
-    norm = _normaliser(front_F, target[feasible] if feasible.any() else target, union_box, ref_point)
-    T = norm(target)
-    P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
+    scored = target[feasible] if feasible.any() else target
+    box = _normaliser(front_F, scored, union_box)
+    # the hypervolume gain at the run's own point ranks the picks; where no candidate gains
+    # anything there, the gain in the box does, and only where none gains in either, uncertainty
+    scales = [box]
+    if criterion == "hvi_lcb" and ref_point is not None:
+        run = _run_normaliser(front_F, scored, ref_point)
+        scales = [run, box] if run is not None else scales
+    T = [norm(target) for norm in scales]
+    P = [norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1])) for norm in scales]
     ref = np.full(mu_f.shape[1], 1.1)
-    uncertainty = np.sum(norm(mu_f + sd_f) - norm(mu_f), axis=1)
+    uncertainty = np.sum(box(mu_f + sd_f) - box(mu_f), axis=1)
 
     picks: list[int] = []
     while len(picks) < q and alive.any():
@@ -125,15 +135,19 @@ def select_infill(
             pool = np.flatnonzero(alive)
             best = pool[np.argmin(violation[pool])]
         elif criterion == "hvi_lcb":
-            base = hypervolume(P, ref)
-            gain = np.array([hypervolume(np.vstack([P, T[i]]), ref) - base for i in pool])
-            best = pool[np.argmax(gain)] if gain.max() > 0 else pool[np.argmax(uncertainty[pool])]
+            best = pool[np.argmax(uncertainty[pool])]
+            for T_k, P_k in zip(T, P):
+                base = hypervolume(P_k, ref)
+                gain = np.array([hypervolume(np.vstack([P_k, T_k[i]]), ref) - base for i in pool])
+                if gain.max() > 0:
+                    best = pool[np.argmax(gain)]
+                    break
         else:
-            nd = pool[non_dominated(T[pool])]
-            spacing = cdist(T[nd], P).min(axis=1) if len(P) else np.zeros(len(nd))
+            nd = pool[non_dominated(T[-1][pool])]
+            spacing = cdist(T[-1][nd], P[-1]).min(axis=1) if len(P[-1]) else np.zeros(len(nd))
             best = nd[np.argmax(spacing)]
         picks.append(int(best))
-        P = np.vstack([P, T[best]])
+        P = [np.vstack([P_k, T_k[best]]) for T_k, P_k in zip(T, P)]
         alive &= cdist(U_cand, U_cand[best][None, :])[:, 0] >= radius
     return U_cand[picks].reshape(len(picks), d)
 
