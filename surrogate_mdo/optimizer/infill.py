@@ -51,10 +51,10 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True)
 
 def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarray):
     """Objectives scaled so that the run's own reference point is 1.1 in each, from the ideal of
-    the front and candidates; None when that point does not lie beyond the ideal in every one."""
+    the front and candidates; None until the whole true front lies inside that point."""
     lo = np.min(np.vstack([front_F, cand_F]), axis=0)
     ref = np.asarray(ref_point, float)
-    if not np.all(ref > lo):
+    if not (np.all(ref > lo) and np.all(front_F < ref)):
         return None
     span = (ref - lo) / 1.1
     return lambda F: (F - lo) / span
@@ -97,13 +97,16 @@ def select_infill(
     The run's reference point weighs the ends of the front as the run is judged: the launcher's
     lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
     payload end holds most of its hypervolume, and the box of 1.1 x the front's extent gave that
-    end a sliver (``_run_normaliser``). Where no candidate gains at the run's point, the box
-    ranks them: on Kursawe, whose point is its true front's nadir + 10 %, most early candidates
-    lie beyond it, and ranking those by uncertainty instead ended seeds 0-7 at a median of 0.259
-    of HV* (0.604 over ten seeds with the box alone). Taking, per objective, the farther of the
-    run's point and the box was no substitute on the launcher (seeds 1-4: 0.774 / 0.681 / 0.545 /
-    0.584 of the reference front's HV, against 0.856 / 0.720 / 0.438 / 0.846 at the run's
-    point)."""
+    end a sliver (``_run_normaliser``). It takes over from the box once the whole true front lies
+    inside it. Kursawe's point is its true front's nadir + 10 %, and most early candidates lie
+    beyond it: taken as soon as one candidate lay inside, it ended seeds 0-7 at a median of 0.259
+    of HV* (0.604 over ten seeds with the box alone). Ranking the candidates that gain nothing
+    at the run's point by their gain in the box, before their uncertainty, restored Kursawe
+    (0.807 over seeds 0-4) but took the launcher's gain away (seeds 1-5: 0.798 / 0.527 / 0.584 /
+    0.689 / 0.914 of the reference front's HV, against 0.856 / 0.720 / 0.438 / 0.846 / 0.967);
+    so did taking, per objective, the farther of the run's point and the box (seeds 1-4: 0.774 /
+    0.681 / 0.545 / 0.584).
+    """
     if criterion not in INFILL_CRITERIA:
         raise ValueError(f"unknown infill criterion {criterion!r}; choose from {INFILL_CRITERIA}")
     d = U_cand.shape[1]
@@ -117,16 +120,15 @@ def select_infill(
     target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
     scored = target[feasible] if feasible.any() else target
     box = _normaliser(front_F, scored, union_box)
-    # the hypervolume gain at the run's own point ranks the picks; where no candidate gains
-    # anything there, the gain in the box does, and only where none gains in either, uncertainty
-    scales = [box]
-    if criterion == "hvi_lcb" and ref_point is not None:
-        run = _run_normaliser(front_F, scored, ref_point)
-        scales = [run, box] if run is not None else scales
-    T = [norm(target) for norm in scales]
-    P = [norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1])) for norm in scales]
+    # the hypervolume gain at the run's own point ranks the picks once the whole front lies
+    # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty
+    norm = box
+    if ref_point is not None:
+        norm = _run_normaliser(front_F, scored, ref_point) or box
+    T = norm(target)
+    P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
     ref = np.full(mu_f.shape[1], 1.1)
-    uncertainty = np.sum(box(mu_f + sd_f) - box(mu_f), axis=1)
+    uncertainty = np.sum(norm(mu_f + sd_f) - norm(mu_f), axis=1)
 
     picks: list[int] = []
     while len(picks) < q and alive.any():
@@ -135,19 +137,15 @@ def select_infill(
             pool = np.flatnonzero(alive)
             best = pool[np.argmin(violation[pool])]
         elif criterion == "hvi_lcb":
-            best = pool[np.argmax(uncertainty[pool])]
-            for T_k, P_k in zip(T, P):
-                base = hypervolume(P_k, ref)
-                gain = np.array([hypervolume(np.vstack([P_k, T_k[i]]), ref) - base for i in pool])
-                if gain.max() > 0:
-                    best = pool[np.argmax(gain)]
-                    break
+            base = hypervolume(P, ref)
+            gain = np.array([hypervolume(np.vstack([P, T[i]]), ref) - base for i in pool])
+            best = pool[np.argmax(gain)] if gain.max() > 0 else pool[np.argmax(uncertainty[pool])]
         else:
-            nd = pool[non_dominated(T[-1][pool])]
-            spacing = cdist(T[-1][nd], P[-1]).min(axis=1) if len(P[-1]) else np.zeros(len(nd))
+            nd = pool[non_dominated(T[pool])]
+            spacing = cdist(T[nd], P).min(axis=1) if len(P) else np.zeros(len(nd))
             best = nd[np.argmax(spacing)]
         picks.append(int(best))
-        P = [np.vstack([P_k, T_k[best]]) for T_k, P_k in zip(T, P)]
+        P = np.vstack([P, T[best]])
         alive &= cdist(U_cand, U_cand[best][None, :])[:, 0] >= radius
     return U_cand[picks].reshape(len(picks), d)
 
