@@ -124,7 +124,7 @@ def select_infill(
     # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty
     norm = box
     if ref_point is not None:
-        norm = _run_normaliser(front_F, scored, ref_point) or box
+        norm = _run_normaliser(front_F if criterion == "hvi_lcb" else front_F[:0], scored, ref_point) or box
     T = norm(target)
     P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
     ref = np.full(mu_f.shape[1], 1.1)
