@@ -49,12 +49,12 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True)
     return lambda F: (F - lo) / span
 
 
-def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarray):
+def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarray, inside: bool = True):
     """Objectives scaled so that the run's own reference point is 1.1 in each, from the ideal of
     the front and candidates; None until the whole true front lies inside that point."""
     lo = np.min(np.vstack([front_F, cand_F]), axis=0)
     ref = np.asarray(ref_point, float)
-    if not (np.all(ref > lo) and np.all(front_F < ref)):
+    if not (np.all(ref > lo) and (not inside or np.all(front_F < ref))):
         return None
     span = (ref - lo) / 1.1
     return lambda F: (F - lo) / span
@@ -124,7 +124,7 @@ def select_infill(
     # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty
     norm = box
     if ref_point is not None:
-        norm = _run_normaliser(front_F if criterion == "hvi_lcb" else front_F[:0], scored, ref_point) or box
+        norm = _run_normaliser(front_F, scored, ref_point, criterion == "hvi_lcb") or box
     T = norm(target)
     P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
     ref = np.full(mu_f.shape[1], 1.1)
