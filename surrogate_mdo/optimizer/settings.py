@@ -131,12 +131,14 @@ class Infill:
                   has no designs yet; the hypervolume gain against the unconverged unconstrained
                   front never took a design toward the centre of C2-DTLZ2's concave front, whose
                   centre patch alone holds 0.68 of the true front's hypervolume
-    hv_box        "run" (default): as "union", but in each objective where the run's own
-                  reference point (``optimize(ref_point=...)``) lies farther, the hypervolume is
-                  taken there (``infill._normaliser``); without one, "union". On the launcher,
-                  whose reference point weighs the front's payload end (twice the baseline's
-                  cost, 30 x its touchdown speed), this raised the median of seeds 1-5 from 0.682
-                  to 0.846 of the reference front's HV at 300 evaluations (RESULTS-PENDING).
+    hv_box        "run" (default): with the run's own reference point (``optimize(ref_point=...)``)
+                  the hypervolume gain is taken there once the whole true front lies inside it
+                  (the "union" box before, and without one), and the spread of the unconstrained
+                  picks is measured in its scale (``infill.select_infill``). The launcher's point
+                  weighs the front's payload end (twice the baseline's cost, 30 x its touchdown
+                  speed): seeds 1-5 ended at 0.856 / 0.720 / 0.438 / 0.846 / 0.967 of the
+                  reference front's HV at 300 evaluations (the box: 0.682 / 0.619 / 0.698 / 0.688
+                  / 0.674); OSY 0.995 and ZDT1 0.995 over 10 seeds (0.988 and 0.994)
                   "union": the box is 1.1 x the extent of the non-dominated set of the true front
                   and the predicted candidates, so that a candidate restoring a lost part of the
                   front is credited; "front": 1.1 x the true front's extent, under which ZDT3 lost
