@@ -51,7 +51,11 @@ def _normaliser(front_F: np.ndarray, cand_F: np.ndarray, union_box: bool = True)
 
 def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarray, inside: bool = True):
     """Objectives scaled so that the run's own reference point is 1.1 in each, from the ideal of
-    the front and candidates; None until the whole true front lies inside that point."""
+    the front and candidates; None where the point does not lie beyond that ideal, and, with
+    ``inside``, until the whole true front lies inside it. The hypervolume rule asks for
+    ``inside``; the spread rule of the unconstrained picks does not (their front holds designs of
+    every feasibility), and measuring its distances in this scale is what raised the launcher's
+    median from 0.689 to 0.846 (``results/optimizer/benchmark_validation.md``, session 13)."""
     lo = np.min(np.vstack([front_F, cand_F]), axis=0)
     ref = np.asarray(ref_point, float)
     if not (np.all(ref > lo) and (not inside or np.all(front_F < ref))):
