@@ -126,12 +126,12 @@ def optimize(
             "algorithm": algorithm.config()}
     if identity is not None:
         meta["identity"] = identity
-    if ref_point is not None:  # the surrogate infill ranks its picks by the hypervolume at this point
-        meta["ref_point"] = [float(v) for v in np.asarray(ref_point, float)]
+    ref = None if ref_point is None else np.asarray(ref_point, dtype=float)
+    if ref is not None:  # the surrogate infill ranks its picks by the hypervolume at this point
+        meta["ref_point"] = ref.tolist()
     arch = Archive(archive)
     owns_executor = not hasattr(executor, "run")
     ex = None
-    ref = None if ref_point is None else np.asarray(ref_point, dtype=float)
     try:
         arch.check_or_set_meta(meta, overwrite=overwrite_identity)
         ex = make_executor(executor)

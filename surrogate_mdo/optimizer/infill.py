@@ -123,12 +123,10 @@ def select_infill(
     lcb = mu_f - beta * sd_f
     target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
     scored = target[feasible] if feasible.any() else target
-    box = _normaliser(front_F, scored, union_box)
     # the hypervolume gain at the run's own point ranks the picks once the whole front lies
     # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty
-    norm = box
-    if ref_point is not None:
-        norm = _run_normaliser(front_F, scored, ref_point, criterion == "hvi_lcb") or box
+    norm = ref_point is not None and _run_normaliser(front_F, scored, ref_point, criterion == "hvi_lcb")
+    norm = norm or _normaliser(front_F, scored, union_box)
     T = norm(target)
     P = norm(front_F) if len(front_F) else np.zeros((0, mu_f.shape[1]))
     ref = np.full(mu_f.shape[1], 1.1)
