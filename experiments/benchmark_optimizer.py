@@ -51,6 +51,7 @@ ENGINE = {
     "surrogate_no_free_picks": lambda: SurrogateNSGA2(infill=Infill(unconstrained_picks=0)),  # feasibility-first only
     "surrogate_100_generations": lambda: SurrogateNSGA2(generations=100),  # twice the search per cycle
     "surrogate_no_polish": lambda: SurrogateNSGA2(polish_rounds=0),  # NSGA-II's candidates as they come
+    "surrogate_likelihood_optimum": lambda: SurrogateNSGA2(gp=GP(select="likelihood")),  # no leave-one-out choice
 }
 ABLATIONS = tuple(m for m in ENGINE if m != "surrogate")
 CHEAP_PEERS = ("nsga2", "gp_kmeans")

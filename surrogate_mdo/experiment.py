@@ -30,7 +30,7 @@ from surrogate_mdo.params import build, param, read_toml, section
 
 
 # Every default below is SurrogateNSGA2's own (tested equal), so the launcher runs on the one set
-# of defaults the benchmark validated. The names of gp.GP_KERNELS are spelt out (tested) because
+# of defaults the benchmark validated. The names of gp.GP_KERNELS and gp.GP_SELECTIONS are spelt out (tested) because
 # importing the optimizer here would cost every experiment load some 3 s.
 @dataclass(frozen=True)
 class GPSection:
@@ -40,6 +40,9 @@ class GPSection:
                           "first surrogate cycle and every 2nd (the others start from the previous optimum)")
     max_fit_points: int = param(200, lo=10, hi=100_000, doc="largest training set of the GP "
                                 "hyperparameter fit (the GPs are conditioned on all points)")
+    select: str = param("leave_one_out", choices=("likelihood", "leave_one_out"),
+                        doc="which optimum of the hyperparameter fit each GP uses: the best "
+                        "leave-one-out predictions, or the highest likelihood")
 
 
 @dataclass(frozen=True)
@@ -87,7 +90,7 @@ def surrogate_algorithm(o: OptimizerSettings):
     return SurrogateNSGA2(n_initial=o.n_initial or None, batch_size=o.batch_size, pop_size=o.pop_size,
                           generations=o.generations, polish_rounds=o.polish_rounds,
                           gp=GP(kernel=o.gp.kernel, restarts=o.gp.restarts,
-                                max_fit_points=o.gp.max_fit_points),
+                                max_fit_points=o.gp.max_fit_points, select=o.gp.select),
                           trust_region=TrustRegion(radius=o.trust_region.radius or None,
                                                    radius_max=o.trust_region.radius_max),
                           infill=Infill(criterion=o.infill.criterion, beta=o.infill.beta,

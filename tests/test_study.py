@@ -70,14 +70,15 @@ def test_experiment_defaults_are_the_optimizers_own(tmp_path):
     assert algorithm.gp.kernel == "matern" and algorithm.gp.restarts == 0 and algorithm.batch_size == 6
 
 
-def test_experiment_offers_every_gp_kernel():
+@pytest.mark.parametrize("name, offered", [("kernel", "GP_KERNELS"), ("select", "GP_SELECTIONS")])
+def test_experiment_offers_every_gp_choice(name, offered):
     from dataclasses import fields
 
     from surrogate_mdo.experiment import GPSection
-    from surrogate_mdo.optimizer.gp import GP_KERNELS
+    from surrogate_mdo.optimizer import gp
 
-    field = next(f for f in fields(GPSection) if f.name == "kernel")
-    assert tuple(field.metadata["choices"]) == GP_KERNELS
+    field = next(f for f in fields(GPSection) if f.name == name)
+    assert tuple(field.metadata["choices"]) == getattr(gp, offered)
 
 
 @pytest.mark.parametrize("text, key", [
@@ -85,6 +86,7 @@ def test_experiment_offers_every_gp_kernel():
     ("colour = 1\n", "colour"),
     ("[optimizer.infill]\ncriterion = 'magic'\n", "optimizer.infill.criterion"),
     ("[optimizer.gp]\nkernel = 'rbf'\n", "optimizer.gp.kernel"),
+    ("[optimizer.gp]\nselect = 'aic'\n", "optimizer.gp.select"),
     ("[optimizer]\ngp_restarts = 2\n", "optimizer.gp_restarts"),
     ("[optimizer]\ninfill = 'hvi_lcb'\n", "optimizer.infill"),
     ("[optimizer.trust_region]\nradius_max = 3.0\n", "optimizer.trust_region.radius_max"),

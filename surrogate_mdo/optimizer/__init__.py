@@ -11,7 +11,9 @@ This package knows nothing of rockets: it optimizes any pymoo ``Problem`` with o
 Algorithm (``SurrogateNSGA2``): an optimised Latin hypercube of n0 = 2(d+1) true evaluations;
 then per cycle one GP per objective and constraint (``surrogate``), whose kernel is the sum of
 two anisotropic Matérns so that what a GP learns about some inputs carries over to regions of
-the others it has not seen (``GP.kernel``), all fitted side by side with BLAS pinned to one
+the others it has not seen (``GP.kernel``), each using its most likely hyperparameters unless
+another optimum predicts the training outputs left out one at a time clearly better
+(``GP.select``), all fitted side by side with BLAS pinned to one
 thread (the same archive on any machine); NSGA-II on their predictions (``search``, on arrays)
 inside a trust region around the true non-dominated designs, its candidates then polished onto
 the predicted front by a compass search (``polish``), and q = ``batch_size`` infill points chosen

@@ -11,6 +11,11 @@ extrapolates a bowl-shaped output as a bowl.
 
 Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous
 optimum (warm start) and from ``restarts`` random starts drawn from the cycle's generator.
+Among the optima the GP uses the most likely; with ``select="leave_one_out"`` another one when it
+predicts each training output from the others clearly better, and a warm optimum with a length
+scale at its lower bound gets the kernel's default start as one more candidate. The likelihood
+alone (``"likelihood"``) kept a warm-started optimum with spiky length scales that predicted
+missed orbits as met for fourteen cycles of a launcher run (docs/optimizer.md).
 Above ``max_fit_points`` training points they are fitted on a random subset of that size and
 the GP is then conditioned on all points: the likelihood gradient dominates the cycle, while a
 few hundred points already pin down the hyperparameters.
@@ -18,20 +23,26 @@ few hundred points already pin down the hyperparameters.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import solve_triangular
 from scipy.optimize import minimize as scipy_minimize
-from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import ConstantKernel, DotProduct, Exponentiation, Matern, WhiteKernel
 
-from .likelihood import negative_log_marginal_likelihood
+from .likelihood import JITTER, negative_log_marginal_likelihood
 from .matern import add_matern52
 
 GP_KERNELS = ("matern", "matern+matern", "matern+quadratic")
+GP_SELECTIONS = ("likelihood", "leave_one_out")
+# select="leave_one_out" overrules the likelihood only when another optimum predicts the left-out
+# training outputs clearly better: by this factor in mean squared error, and by this much in
+# squared output sds. Optima of near-equal likelihood often differ in that error by 1.0-1.3x,
+# and by 2x where both are ~1e-5; the spiky optimum of the launcher's perigee (seed 3,
+# cycle 9) erred 0.064 against the default start's 0.032.
+LOO_MARGIN = 1.5
+LOO_FLOOR = 0.01
 
 # L-BFGS-B stops once an iteration improves the negative log likelihood by less than this
 # fraction of it (SciPy's default, 2.2e-9, ran most searches to the iteration cap). On nine
@@ -50,8 +61,11 @@ class GPSettings:
     length_scale_bounds: tuple[float, float] = (1e-2, 1e2)
     noise_bounds: tuple[float, float] = (1e-9, 1e-4)
     kernel: str = "matern"
+    select: str = "likelihood"
 
     def __post_init__(self):
+        if self.select not in GP_SELECTIONS:
+            raise ValueError(f"unknown GP selection {self.select!r}; choose from {GP_SELECTIONS}")
         if self.kernel not in GP_KERNELS:
             raise ValueError(f"unknown gp_kernel {self.kernel!r}; choose from {GP_KERNELS}")
 
@@ -66,6 +80,29 @@ def _kernel(d: int, s: GPSettings):
         k = k + ConstantKernel(0.1, (1e-4, 1e2)) * Matern(
             length_scale=np.full(d, 2.0), length_scale_bounds=s.length_scale_bounds, nu=2.5)
     return k + WhiteKernel(1e-6, s.noise_bounds)
+
+
+def leave_one_out_error(kernel, X: np.ndarray, z: np.ndarray) -> float:
+    """Mean squared error of the GP's predictions of each training output from all the others,
+    with the kernel's hyperparameters fixed: r_i = [K^-1 z]_i / [K^-1]_ii (Rasmussen & Williams,
+    Gaussian Processes for Machine Learning, sec. 5.4.2), from one inverse of K; inf when K is
+    singular."""
+    K = kernel(X)
+    K[np.diag_indices_from(K)] += JITTER
+    try:
+        K_inv = np.linalg.inv(K)
+    except np.linalg.LinAlgError:
+        return float("inf")
+    residual = (K_inv @ z) / np.diag(K_inv)
+    error = float(np.mean(residual**2))
+    return error if np.isfinite(error) else float("inf")
+
+
+def _has_length_scale_at_lower_bound(kernel, theta) -> bool:
+    """Whether some Matérn length scale of ``theta`` (log) sits at its lower bound."""
+    names = [h.name for h in kernel.hyperparameters for _ in range(h.n_elements)]
+    lower = kernel.bounds[:, 0]
+    return any(name.endswith("length_scale") and t <= low + 1e-9 for name, t, low in zip(names, theta, lower))
 
 
 def _conditioned_gp(kernel, X, z) -> GaussianProcessRegressor:
@@ -122,7 +159,7 @@ class OutputGP:
         self.gp: GaussianProcessRegressor | None = None
         self.mean, self.scale = 0.0, 1.0
 
-    def _lbfgs(self, obj_func, initial_theta, bounds):
+    def _lbfgs(self, initial_theta, bounds):
         # scikit-learn's own objective builds an n x n x d gradient tensor; ours gives the same
         # values from matrix products (``likelihood``), 5-9x faster at 100-300 points
         # (experiments/bench_gp_likelihood.py)
@@ -140,20 +177,26 @@ class OutputGP:
         subset = None
         if len(X) > self.settings.max_fit_points:
             subset = np.sort(rng.choice(len(X), self.settings.max_fit_points, replace=False))
-        fit_X, fit_z = (X, z) if subset is None else (X[subset], z[subset])
-        self._fit_data = (fit_X, fit_z)
+        self._fit_data = (X, z) if subset is None else (X[subset], z[subset])
         kernel = _kernel(self.d, self.settings)
+        bounds = kernel.bounds
         warm = warm_theta is not None and len(warm_theta) == len(kernel.theta)
-        if warm:
-            kernel = kernel.clone_with_theta(np.clip(warm_theta, *kernel.bounds.T))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", ConvergenceWarning)
-            gp = GaussianProcessRegressor(kernel, optimizer=self._lbfgs, normalize_y=False,
-                                          n_restarts_optimizer=self.settings.restarts,
-                                          random_state=restart_seed).fit(fit_X, fit_z)
-        self.gp = gp if subset is None else _conditioned_gp(gp.kernel_, X, z)
+        optima = [self._lbfgs(np.clip(warm_theta, *bounds.T) if warm else kernel.theta, bounds)]
+        if warm and self.settings.select == "leave_one_out" and _has_length_scale_at_lower_bound(kernel, optima[0][0]):
+            # a spiky warm optimum, and on a cycle without restarts the only candidate
+            optima.append(self._lbfgs(kernel.theta, bounds))
+        # drawn as GaussianProcessRegressor(n_restarts_optimizer=..., random_state=restart_seed) draws them
+        draws = np.random.RandomState(restart_seed)
+        optima += [self._lbfgs(draws.uniform(bounds[:, 0], bounds[:, 1]), bounds) for _ in range(self.settings.restarts)]
+        best = int(np.argmin([nll for _, nll in optima]))
+        if self.settings.select == "leave_one_out" and len(optima) > 1:
+            errors = [leave_one_out_error(kernel.clone_with_theta(theta), X, z) for theta, _ in optima]
+            predicts_best = int(np.argmin(errors))
+            if errors[best] > LOO_MARGIN * errors[predicts_best] and errors[best] - errors[predicts_best] > LOO_FLOOR:
+                best = predicts_best
+        self.gp = _conditioned_gp(kernel.clone_with_theta(optima[best][0]), X, z)
         self._posterior = _Posterior(self.gp, self.settings.kernel)
-        return [float(t) for t in gp.kernel_.theta]
+        return [float(t) for t in self.gp.kernel_.theta]
 
     def conditioned(self, X: np.ndarray, y: np.ndarray) -> "OutputGP":
         """The same hyperparameters and output scaling, conditioned on other data."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from .gp import GP_KERNELS
+from .gp import GP_KERNELS, GP_SELECTIONS
 from .infill import INFILL_CRITERIA
 from .surrogate import MODEL_FAMILIES
 
@@ -43,6 +43,17 @@ class GP:
     models        model families each output may use, chosen per output by Kendall's tau on the
                   last ``MODEL_WINDOW`` batches before they were evaluated (``model_choice``):
                   "gp" alone, or ("gp", "rbf") to add a cubic RBF with a polynomial tail
+    select        which of the likelihood optima (warm start, restarts) each GP uses.
+                  "leave_one_out" (default): the most likely, unless another predicts the training
+                  outputs left out one at a time clearly better (``gp.LOO_MARGIN``,
+                  ``gp.LOO_FLOOR``); a warm optimum with a length scale at its lower bound gets the
+                  kernel's default start as one more candidate. "likelihood": the most likely. On a
+                  launcher run (seed 3) the likelihood kept a spiky warm-started optimum of the
+                  perigee that predicted missed orbits as met, cycle after cycle (docs/optimizer.md,
+                  "Which optimum a GP uses"). Over launcher seeds 1-10 the median rose from 0.643 to
+                  0.696 of the reference front's HV and the worst seed from 0.0 (no feasible design
+                  in 300 evaluations) to 0.415; the protocol's medians moved by 0.0002-0.057 both
+                  ways (OSY and bnh unchanged)
     """
 
     MODEL_WINDOW: ClassVar[int] = 5
@@ -57,10 +68,13 @@ class GP:
     max_fit_points: int = 200
     max_iter: int = 100
     models: tuple[str, ...] = ("gp",)
+    select: str = "leave_one_out"
 
     def __post_init__(self):
         if self.kernel not in GP_KERNELS:
             raise ValueError(f"unknown GP kernel {self.kernel!r}; choose from {GP_KERNELS}")
+        if self.select not in GP_SELECTIONS:
+            raise ValueError(f"unknown GP select {self.select!r}; choose from {GP_SELECTIONS}")
         object.__setattr__(self, "models", tuple(self.models))
         unknown = [m for m in self.models if m not in MODEL_FAMILIES]
         if unknown or not self.models or self.models[0] != "gp":

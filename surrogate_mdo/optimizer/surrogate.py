@@ -107,10 +107,10 @@ class SurrogateSet:
             return key, model, model.fit(U_fit, y, np.random.default_rng(seed), warm.get(key))
 
         fitted = []
-        # A length scale at its bound is an irrelevant input, not a fault. Each fit silences that
-        # warning itself, but warnings.catch_warnings swaps one process-wide filter list, so fits
-        # entering and leaving it in other threads let the warnings through to the user's
-        # terminal: the filter is set here, in this thread, for as long as any fit runs.
+        # A length scale at its bound is an irrelevant input, not a fault: scikit-learn warns of it
+        # when a kernel is fitted through its own optimizer. warnings.catch_warnings swaps one
+        # process-wide filter list, so a filter set inside each fit would not hold across the
+        # threads: it is set here, in this thread, for as long as any fit runs.
         with warnings.catch_warnings(), ThreadPoolExecutor(max(1, min(len(jobs), os.cpu_count() or 1))) as pool:
             warnings.simplefilter("ignore", ConvergenceWarning)
             for item in pool.map(fit_one, jobs, seeds):  # in order, reported from this thread

@@ -59,7 +59,8 @@ def test_prior_sd_is_the_sd_far_from_the_data_of_the_matern_part(kernel):
 
 @pytest.mark.parametrize("kind, option", [(GP, {"kernel": "cubic"}), (Infill, {"unconstrained_criterion": "best"}),
                                           (Infill, {"criterion": "ei"}), (Infill, {"hv_box": "all"}),
-                                          (GP, {"models": ("rbf",)}), (TrustRegion, {"radius_max": 2.0})])
+                                          (GP, {"models": ("rbf",)}), (TrustRegion, {"radius_max": 2.0}),
+                                          (GP, {"select": "aic"})])
 def test_unknown_options_are_refused_by_name(kind, option):
     with pytest.raises(ValueError, match=next(iter(option))):
         kind(**option)
