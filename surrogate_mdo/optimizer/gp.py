@@ -15,7 +15,7 @@ Among the optima the GP uses the most likely; with ``select="leave_one_out"`` an
 predicts each training output from the others clearly better, and a warm optimum with a length
 scale at its lower bound gets the kernel's default start as one more candidate. The likelihood
 alone (``"likelihood"``) kept a warm-started optimum with spiky length scales that predicted
-missed orbits as met for fourteen cycles of a launcher run (docs/optimizer.md).
+missed orbits as met, cycle after cycle, in a launcher run (docs/optimizer.md).
 Above ``max_fit_points`` training points they are fitted on a random subset of that size and
 the GP is then conditioned on all points: the likelihood gradient dominates the cycle, while a
 few hundred points already pin down the hyperparameters.
