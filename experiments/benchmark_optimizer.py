@@ -49,6 +49,7 @@ ENGINE = {
     "surrogate_radius_half": lambda: SurrogateNSGA2(trust_region=TrustRegion(radius_max=0.5)),  # capped at half the box
     "surrogate_rbf": lambda: SurrogateNSGA2(gp=GP(models=("gp", "rbf"))),  # per-output choice of GP or RBF
     "surrogate_no_free_picks": lambda: SurrogateNSGA2(infill=Infill(unconstrained_picks=0)),  # feasibility-first only
+    "surrogate_no_explore": lambda: SurrogateNSGA2(infill=Infill(explore_picks=0)),  # trust region only
     "surrogate_100_generations": lambda: SurrogateNSGA2(generations=100),  # twice the search per cycle
     "surrogate_no_polish": lambda: SurrogateNSGA2(polish_rounds=0),  # NSGA-II's candidates as they come
     "surrogate_likelihood_optimum": lambda: SurrogateNSGA2(gp=GP(select="likelihood")),  # no leave-one-out choice

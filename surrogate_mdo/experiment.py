@@ -12,7 +12,7 @@ seed and executor, in one TOML file.
     [optimizer]                         # SurrogateNSGA2 settings, or algorithm = "nsga2" | "lhs"
     [optimizer.gp]                      # kernel, restarts, max_fit_points
     [optimizer.trust_region]            # radius, radius_max
-    [optimizer.infill]                  # criterion, beta, unconstrained_picks
+    [optimizer.infill]                  # criterion, beta, unconstrained_picks, explore_picks
     [executor]                          # kind = "serial" | "process" | "dask"
 """
 
@@ -60,6 +60,8 @@ class InfillSection:
                         "bound mu - beta*sigma (0: predicted mean)")
     unconstrained_picks: int = param(5, lo=0, hi=10_000, doc="picks per batch from a search that ignores "
                                      "the constraints (see optimizer.Infill); 0: every pick feasibility-first")
+    explore_picks: int = param(1, lo=0, hi=10_000, doc="picks per batch from a search of the whole box on "
+                               "the lower confidence bound (see optimizer.Infill); 0: none")
 
 
 @dataclass(frozen=True)
@@ -94,7 +96,8 @@ def surrogate_algorithm(o: OptimizerSettings):
                           trust_region=TrustRegion(radius=o.trust_region.radius or None,
                                                    radius_max=o.trust_region.radius_max),
                           infill=Infill(criterion=o.infill.criterion, beta=o.infill.beta,
-                                        unconstrained_picks=o.infill.unconstrained_picks))
+                                        unconstrained_picks=o.infill.unconstrained_picks,
+                                        explore_picks=o.infill.explore_picks))
 
 
 @dataclass(frozen=True)

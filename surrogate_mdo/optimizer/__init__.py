@@ -27,12 +27,15 @@ rather than trusted from the GPs' own standard deviations. On a constrained prob
 each batch (``Infill.unconstrained_picks``) come from a second search that ignores the constraints;
 they are chosen by the ``spread`` rule (``Infill.unconstrained_criterion``) against the front of all
 successful designs, so that a region the constraint GPs wrongly predict infeasible still gets
-evaluated. Each cycle also records how well the models predicted the batch just evaluated
+evaluated. While the trust region has collapsed to its floor, one pick of each batch
+(``Infill.explore_picks``) comes from a search of the whole box on the lower confidence bound,
+so that a run can leave the basin of the front it found first; it stops once three batches of
+such picks have added nothing to the front (``infill.explore_due``). Each cycle also records how well the models predicted the batch just evaluated
 (Kendall's tau, error over the output's sd; ``model_choice``), and can choose per output between
 the GP and an RBF with a polynomial tail by that score (``GP.models``).
 Settings come in three groups, ``GP``, ``TrustRegion`` and ``Infill`` (``settings``).
-Baselines on the same evaluation and archive path: ``NSGA2Baseline`` (plain NSGA-II on the true
-model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
+Baselines on the same evaluation and archive path (``baselines``): ``NSGA2Baseline`` (plain
+NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).
 
 Conventions a problem follows
 -----------------------------
@@ -80,7 +83,8 @@ Executors: serial (default), ``ProcessPoolEvaluator`` (local process pool), ``Da
 mid-evaluation has it retried once; a second death records it as an error and the run continues.
 """
 
-from .algorithms import LHSBaseline, NSGA2Baseline, SurrogateNSGA2
+from .algorithms import SurrogateNSGA2
+from .baselines import LHSBaseline, NSGA2Baseline
 from .archive import Archive, ArchiveError
 from .driver import OptimizeResult, cycle_rng, load_result, optimize
 from .executors import DaskEvaluator, ProcessPoolEvaluator, SerialExecutor

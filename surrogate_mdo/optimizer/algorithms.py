@@ -1,6 +1,6 @@
-"""The algorithms ``optimize`` drives: the surrogate-assisted NSGA-II and two baselines.
+"""The surrogate-assisted NSGA-II that ``optimize`` drives (its two baselines are in ``baselines``).
 
-Each proposes the designs of one cycle. ``propose(cycle, q, seen, rng, warm)`` gets everything
+Each algorithm proposes the designs of one cycle. ``propose(cycle, q, seen, rng, warm)`` gets everything
 evaluated in earlier cycles and the cycle's own generator; stateless algorithms (the surrogate
 one, LHS) are asked only for cycles the archive does not yet hold, stateful ones (plain NSGA-II)
 are replayed through every cycle so their internal state is rebuilt on resume.
@@ -13,16 +13,13 @@ from dataclasses import asdict, dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from pymoo.algorithms.moo.nsga2 import NSGA2
-from pymoo.core.population import Population
-from pymoo.operators.sampling.lhs import LHS
 from scipy.spatial.distance import cdist
 from scipy.stats import qmc
 from threadpoolctl import threadpool_limits
 
 from .archive import Proposal
-from .evaluated import Evaluated, cycle_rng
-from .infill import free_picks, select_infill, space_filling
+from .evaluated import Evaluated
+from .infill import explore_due, free_picks, select_infill, space_filling
 from .progress import FIT, SEARCH, ProgressEvent, Reporter, silent
 from .polish import polish
 from .search import nsga2
@@ -76,6 +73,27 @@ def surrogate_objective(surrogates: SurrogateSet, n_obj: int, n_constr: int, bet
 def trust_distance(U: np.ndarray, centres: np.ndarray) -> np.ndarray:
     """Unit-cube L-infinity distance of each row of U to the nearest centre."""
     return np.min(np.max(np.abs(U[:, None, :] - centres[None, :, :]), axis=2), axis=1)
+
+
+@dataclass(frozen=True)
+class SearchPlan:
+    """One surrogate search of a cycle and the picks it supplies: NSGA-II from ``elite`` (in its
+    initial population only with ``seed_with_elite``), on the first ``n_constr`` problem
+    constraints, within ``radius`` of the elite (None: the whole box), on the bound
+    mu - beta*sd of the objectives, where their sd is at most ``max_relative_sd`` of the prior;
+    ``n_picks`` of its candidates chosen by ``criterion`` against ``front_F``. ``role``:
+    "trust" (the feasibility-first search), "explore" or "free" (the unconstrained picks)."""
+
+    role: str
+    elite: np.ndarray
+    seed_with_elite: bool
+    n_constr: int
+    front_F: np.ndarray
+    n_picks: int
+    criterion: str
+    radius: float | None
+    beta: float
+    max_relative_sd: float
 
 
 @dataclass
@@ -168,35 +186,59 @@ class SurrogateNSGA2:
         radius = None if self.trust_region.radius is None else self._radius(s, seen, cycle)
         free_history = state.get("free", [])
         n_free = free_picks(min(self.infill.unconstrained_picks, q - 1), free_history, seen) if p.n_ieq_constr else 0
-        searches = [(self._elite(seen), seen.feasible.any(), p.n_ieq_constr, seen.front_F(), q - n_free, self.infill.criterion)]
-        if n_free:
-            nd = seen.front(seen.ok)
-            searches.append((seen.X[nd], True, 0, seen.F[nd], n_free, self.infill.unconstrained_criterion))
+        explore_history = state.get("explore", [])
+        searches = self._plan(seen, q, radius, n_free, explore_history)
         picks, search_s, select_s = [], 0.0, 0.0
         n_gen = self.generations * len(searches)
-        for i, (elite, seed_with_elite, n_constr, front_F, n_picks, infill) in enumerate(searches):
+        for i, plan in enumerate(searches):
             t2 = time.perf_counter()
-            X_cand, G_cand = self._search(s, elite, seed_with_elite, n_constr, radius, polish_rounds, rng,
+            X_cand, G_cand = self._search(s, plan, polish_rounds, rng,
                                           lambda g, i=i: self.report(ProgressEvent(SEARCH, i * self.generations + g,
                                                                                    n_gen, cycle)))
             t3 = time.perf_counter()
             pred = s.predict(X_cand)
             U_seen = np.vstack([s.to_unit(seen.X), *picks])
-            chosen = select_infill(infill, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
-                                   G_cand, front_F, U_seen, n_picks, self.infill.beta, Infill.MIN_DISTANCE, rng,
+            chosen = select_infill(plan.criterion, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
+                                   G_cand, plan.front_F, U_seen, plan.n_picks, plan.beta, Infill.MIN_DISTANCE, rng,
                                    union_box=self.infill.hv_box != "front",
                                    ref_point=self.ref_point if self.infill.hv_box == "run" else None)
-            if len(chosen) < n_picks:
+            if len(chosen) < plan.n_picks:
                 U_seen = np.vstack([U_seen, chosen])
-                chosen = np.vstack([chosen, self._fill(s, elite, n_constr, radius, U_seen, n_picks - len(chosen), rng)])
+                chosen = np.vstack([chosen, self._fill(s, plan.elite, plan.n_constr, plan.radius, U_seen,
+                                                       plan.n_picks - len(chosen), rng)])
             picks.append(chosen)
             search_s, select_s = search_s + t3 - t2, select_s + time.perf_counter() - t3
         X = s.from_unit(np.vstack(picks))
         predicted = {f: [[float(v) for v in row] for row in P] for f, P in s.predict_families(X).items()}
         state = {"theta": theta, "window": window, "choice": choice, "accuracy": accuracy,
                  "polished": bool(polish_rounds), "free": (free_history + [[cycle, n_free]])[-Infill.FREE_WINDOW:],
+                 "explore": _explore_history(explore_history, searches, cycle),
                  "predicted": {"cycle": cycle, "families": predicted}}
         return Proposal(X=X, hyperparameters=state, fit_time_s=t1 - t0, search_time_s=search_s, select_time_s=select_s)
+
+    def _plan(self, seen: Evaluated, q: int, radius: float | None, n_free: int,
+              explore_history: list = ()) -> list["SearchPlan"]:
+        """The searches of this cycle, in the order their picks fill the batch: the
+        feasibility-first search in the trust region; ``Infill.explore_picks`` from a search of
+        the whole box on the lower confidence bound, while the trust region has collapsed to
+        its floor (``TrustRegion.RADIUS_MIN``) and they earn their place (``infill.explore_due``);
+        the ``n_free`` picks that ignore the constraints last (``infill.free_picks`` judges them
+        by the end of the batch)."""
+        p, infill = self.problem, self.infill
+        n_explore = 0
+        if radius is not None and radius <= TrustRegion.RADIUS_MIN:
+            n_explore = explore_due(min(infill.explore_picks, q - n_free - 1), list(explore_history), seen)
+        elite, feasible, front_F = self._elite(seen), seen.feasible.any(), seen.front_F()
+        plans = [SearchPlan("trust", elite, feasible, p.n_ieq_constr, front_F, q - n_free - n_explore, infill.criterion,
+                            radius, infill.beta, TrustRegion.MAX_RELATIVE_SD)]
+        if n_explore:
+            plans.append(SearchPlan("explore", elite, feasible, p.n_ieq_constr, front_F, n_explore, infill.criterion,
+                                    None, Infill.EXPLORE_BETA, np.inf))
+        if n_free:
+            nd = seen.front(seen.ok)
+            plans.append(SearchPlan("free", seen.X[nd], True, 0, seen.F[nd], n_free, infill.unconstrained_criterion,
+                                    radius, infill.beta, TrustRegion.MAX_RELATIVE_SD))
+        return plans
 
     def _constraints_accurate(self, s: SurrogateSet, window: list, choice: list[str]) -> bool:
         """Whether every modelled problem constraint predicted the recent batches to within
@@ -230,15 +272,15 @@ class SurrogateNSGA2:
         accuracy = {k: scores[used[j]][j] for j, k in enumerate(keys) if scores.get(used[j]) and scores[used[j]][j]}
         return window, accuracy
 
-    def _search(self, s: SurrogateSet, elite, seed_with_elite: bool, n_constr: int, radius, polish_rounds: int,
-                rng, on_generation):
-        """NSGA-II on the surrogates, with the first ``n_constr`` problem constraints, inside the
-        trust region around ``elite``, then ``polish_rounds`` of the polish; returns the final
-        population's designs and constraints. ``on_generation(g)`` is called after each
-        generation g = 1..generations."""
-        centres = None if radius is None else s.to_unit(elite)
-        f = surrogate_objective(s, self.problem.n_obj, n_constr, self.infill.beta, TrustRegion.MAX_RELATIVE_SD, centres, radius)
-        start = s.to_unit(self._initial_population(s, elite if seed_with_elite else elite[:0], rng, centres, radius))
+    def _search(self, s: SurrogateSet, plan: "SearchPlan", polish_rounds: int, rng, on_generation):
+        """NSGA-II on the surrogates as ``plan`` says, then ``polish_rounds`` of the polish;
+        returns the final population's designs and constraints. ``on_generation(g)`` is called
+        after each generation g = 1..generations."""
+        centres = None if plan.radius is None else s.to_unit(plan.elite)
+        f = surrogate_objective(s, self.problem.n_obj, plan.n_constr, plan.beta, plan.max_relative_sd, centres,
+                                plan.radius)
+        elite = plan.elite if plan.seed_with_elite else plan.elite[:0]
+        start = s.to_unit(self._initial_population(s, elite, rng, centres, plan.radius))
         U, _, _ = nsga2(lambda V: f(V)[:2], start, self.pop_size, self.generations, rng, on_generation)
         if polish_rounds:
             U = polish(lambda V: f(V)[:2], U, POLISH_STEP, POLISH_MIN_STEP, polish_rounds)
@@ -304,6 +346,17 @@ class SurrogateNSGA2:
         return np.vstack([elite, s.from_unit(U)])
 
 
+def _explore_history(history: list, plans: list[SearchPlan], cycle: int) -> list:
+    """The exploring batches ``infill.explore_due`` judges, with this cycle's if it has any:
+    [cycle, first row of its exploring picks in the batch, how many]."""
+    first = 0
+    for plan in plans:
+        if plan.role == "explore":
+            history = history + [[cycle, first, plan.n_picks]]
+        first += plan.n_picks
+    return history[-Infill.EXPLORE_WINDOW:]
+
+
 def _random_fill(rng, d: int, U_seen: np.ndarray, n: int, min_distance: float) -> np.ndarray:
     radius = min_distance * np.sqrt(d)
     chosen = []
@@ -314,71 +367,3 @@ def _random_fill(rng, d: int, U_seen: np.ndarray, n: int, min_distance: float) -
             chosen.append(u)
             seen = np.vstack([seen, u]) if len(seen) else u[None, :]
     return np.array(chosen).reshape(n, d)
-
-
-@dataclass
-class LHSBaseline:
-    """The whole budget as one optimised Latin hypercube, evaluated in one cycle."""
-
-    stateful: bool = field(default=False, init=False, repr=False)
-
-    def config(self) -> dict:
-        return {"name": type(self).__name__}
-
-    def start(self, problem, seed: int, report: Reporter = silent, ref_point=None) -> None:
-        self.problem = problem
-
-    def batch(self, cycle: int) -> int:
-        return 10**12  # capped by the budget
-
-    def propose(self, cycle, q, seen, rng, warm) -> Proposal:
-        p = self.problem
-        xl, xu = np.asarray(p.xl, float), np.asarray(p.xu, float)
-        return Proposal(X=xl + latin_hypercube(q, p.n_var, rng) * (xu - xl))
-
-
-@dataclass
-class NSGA2Baseline:
-    """Plain NSGA-II on the true model (pymoo ask/tell), LHS initial population of ``pop_size``,
-    then ``n_offsprings`` true evaluations per generation. Failed evaluations are given infinite
-    constraint violation, so survival ranks them last."""
-
-    pop_size: int = 20
-    n_offsprings: int = 10
-    stateful: bool = field(default=True, init=False, repr=False)
-
-    def config(self) -> dict:
-        return {"name": type(self).__name__, "pop_size": self.pop_size, "n_offsprings": self.n_offsprings}
-
-    def start(self, problem, seed: int, report: Reporter = silent, ref_point=None) -> None:
-        self.problem = problem
-        self._algo = NSGA2(pop_size=self.pop_size, n_offsprings=self.n_offsprings, sampling=LHS())
-        self._algo.setup(problem, seed=cycle_rng(seed, -1), termination=("n_gen", 10**9))
-        self._pending: Population | None = None
-
-    def batch(self, cycle: int) -> int:
-        return self.pop_size if cycle == 0 else self.n_offsprings
-
-    def propose(self, cycle, q, seen, rng, warm) -> Proposal:
-        if self._pending is not None:
-            last = seen.cycle == cycle - 1
-            F, G = seen.F[last].copy(), seen.G[last].copy()
-            bad = ~seen.ok[last]
-            # Survival ranks a failed design last through its infinite violation; its objectives
-            # only need to be finite, so they take the worst values seen.
-            worst = np.nanmax(seen.F[seen.ok], axis=0) if seen.ok.any() else np.zeros(F.shape[1])
-            F[bad] = worst
-            G[bad] = np.inf
-            pop = self._pending
-            pop.set("F", F)
-            if G.shape[1]:
-                pop.set("G", G)
-            for ind, failed in zip(pop, bad):
-                if failed:
-                    ind.CV = np.array([np.inf])
-                ind.evaluated.update(("F", "G", "H"))
-            self._algo.tell(infills=pop)
-        pop = self._algo.ask()
-        pop = pop[:q]
-        self._pending = pop
-        return Proposal(X=pop.get("X"))

@@ -193,3 +193,38 @@ def free_picks(n: int, history: list, seen) -> int:
             return n
     return min(n, Infill.FREE_PROBE)
 
+
+def explore_due(n: int, history: list, seen) -> int:
+    """How many picks of this batch go to the exploring search (at most n).
+
+    None while no evaluated design is feasible. After that, ``n`` until the exploring picks of
+    ``Infill.EXPLORE_WINDOW`` batches in a row (``history``: [cycle, first row in the batch,
+    number of exploring picks] of the batches that had any) have added nothing to the feasible
+    front: none of them feasible and undominated by the feasible designs evaluated before it.
+    Then none for the rest of the run. Without this rule, an exploring pick in each batch of a
+    launcher run was infeasible in 23 of 26 batches, and seeds 1 and 2 ended at 0.52 of the
+    reference front's hypervolume instead of 0.96 and 0.80 (docs/optimizer.md, "The exploring
+    pick")."""
+    from .settings import Infill
+
+    feasible = seen.feasible
+    if n == 0 or not feasible.any():
+        return 0
+    judged = history[-Infill.EXPLORE_WINDOW:]
+    if len(judged) < Infill.EXPLORE_WINDOW:
+        return n
+    for c, first, k in judged:
+        rows = np.flatnonzero(seen.cycle == c)[first: first + k]
+        if any(_entered_front(seen, r) for r in rows):
+            return n
+    return 0
+
+
+def _entered_front(seen, row: int) -> bool:
+    """Whether evaluated design ``row`` was feasible and no feasible design evaluated before it
+    dominates it."""
+    if not seen.feasible[row]:
+        return False
+    before = seen.F[:row][seen.feasible[:row]]
+    f = seen.F[row]
+    return not np.any(np.all(before <= f, axis=1) & np.any(before < f, axis=1))

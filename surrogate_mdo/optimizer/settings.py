@@ -159,12 +159,28 @@ class Infill:
                   its first patch for good (seeds 1 and 2 at 0.817 of HV* after 100 evaluations;
                   with "union" 0.995)
 
+    explore_picks  of each batch whose trust radius is at its floor (``TrustRegion.RADIUS_MIN``),
+                  this many (at most q - 1, before the unconstrained picks) come from a search of
+                  the whole box, without the trust region and its limit on the GPs' sd, on the
+                  lower confidence bound mu - ``EXPLORE_BETA`` sd of the objectives, chosen by
+                  ``criterion`` as the other picks are; none while nothing is feasible, and none
+                  for the rest of the run once ``EXPLORE_WINDOW`` batches of them in a row added
+                  nothing to the feasible front (``infill.explore_due``). A trust region around
+                  the front found first cannot leave that front's basin: on Kursawe, seeds 5 and
+                  9 ended at 0.042 and 0.000 of HV* with every non-dominated design at x1 = -4.1
+                  and 4.5, while the true front lies at x1 = 0, 0.41-0.45 of the box away, and
+                  the radius sat at its floor of 0.05 (docs/optimizer.md, "The exploring pick")
+
     A duplicate rule keeps every pick at least ``MIN_DISTANCE`` x sqrt(d) (unit cube) from
     everything evaluated; a batch whose candidates run out is completed by the space-filling rule
     among random designs of the trust region predicted feasible (``SurrogateNSGA2._fill``).
     """
 
     MIN_DISTANCE: ClassVar[float] = 1e-3
+    # weight of the sd in the lower confidence bound of the exploring picks' search, and the
+    # batches in a row whose exploring picks added nothing to the front before they stop
+    EXPLORE_BETA: ClassVar[float] = 1.0
+    EXPLORE_WINDOW: ClassVar[int] = 3
     # the unconstrained picks are judged on the last FREE_WINDOW batches that had any; when none
     # of them landed feasible, FREE_PROBE picks (not 0) keep checking whether that has changed
     FREE_WINDOW: ClassVar[int] = 3
@@ -175,6 +191,7 @@ class Infill:
     unconstrained_picks: int = 5
     unconstrained_criterion: str = "spread"
     hv_box: str = "run"
+    explore_picks: int = 1
 
     def __post_init__(self):
         for name in ("criterion", "unconstrained_criterion"):
@@ -182,6 +199,6 @@ class Infill:
                 raise ValueError(f"unknown infill {name} {getattr(self, name)!r}; choose from {INFILL_CRITERIA}")
         if self.hv_box not in HV_BOXES:
             raise ValueError(f"unknown hv_box {self.hv_box!r}; choose from {HV_BOXES}")
-        if self.beta < 0 or self.unconstrained_picks < 0:
-            raise ValueError("infill beta and unconstrained_picks must be >= 0")
+        if self.beta < 0 or self.unconstrained_picks < 0 or self.explore_picks < 0:
+            raise ValueError("infill beta, unconstrained_picks and explore_picks must be >= 0")
 

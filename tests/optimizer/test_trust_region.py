@@ -7,7 +7,7 @@ from pymoo.core.problem import Problem
 
 from surrogate_mdo.optimizer.algorithms import Evaluated, SurrogateNSGA2, latin_hypercube, trust_distance
 from surrogate_mdo.optimizer.gp import GPSettings
-from surrogate_mdo.optimizer.settings import GP, TrustRegion
+from surrogate_mdo.optimizer.settings import GP, Infill, TrustRegion
 from surrogate_mdo.optimizer.surrogate import SurrogateSet
 
 
@@ -82,8 +82,9 @@ def test_radius_opens_where_predictions_come_true_and_closes_where_they_do_not()
 
 def test_picks_lie_in_the_trust_region_of_the_true_front():
     p = _Quadratic()
+    # the exploring picks leave the trust region by design (test_explore_picks)
     alg = SurrogateNSGA2(trust_region=TrustRegion(radius=0.1, radius_max=0.1), pop_size=24,
-                         generations=10, gp=GP(restarts=0), batch_size=6)
+                         generations=10, gp=GP(restarts=0), batch_size=6, infill=Infill(explore_picks=0))
     alg.start(p, 0)
     X = latin_hypercube(20, 4, np.random.default_rng(3))
     seen = _seen(p, X, np.zeros(20, int))
