@@ -169,7 +169,10 @@ class Infill:
                   the front found first cannot leave that front's basin: on Kursawe, seeds 5 and
                   9 ended at 0.042 and 0.000 of HV* with every non-dominated design at x1 = -4.1
                   and 4.5, while the true front lies at x1 = 0, 0.41-0.45 of the box away, and
-                  the radius sat at its floor of 0.05 (docs/optimizer.md, "The exploring pick")
+                  the radius sat at its floor of 0.05. With the pick, Kursawe's median over 10
+                  seeds rose from 0.661 to 0.854 (worst 0.000 to 0.617), welded_beam's from 0.892
+                  to 0.905; six protocol problems never make one; the launcher makes one or two
+                  in half its seeds (docs/optimizer.md, "The exploring pick")
 
     A duplicate rule keeps every pick at least ``MIN_DISTANCE`` x sqrt(d) (unit cube) from
     everything evaluated; a batch whose candidates run out is completed by the space-filling rule
