@@ -3,24 +3,10 @@ confidence bound, so that a run can leave the basin of the front it found first.
 
 import numpy as np
 import pytest
-from pymoo.core.problem import Problem
 
 from surrogate_mdo.optimizer.algorithms import Evaluated, SurrogateNSGA2, latin_hypercube, trust_distance
 from surrogate_mdo.optimizer.settings import GP, Infill, TrustRegion
-
-
-class _Bowl(Problem):
-    """The trade-off is in x0, the other inputs have their optimum at 0.5 (ZDT-like, unconstrained
-    or with x0 <= 0.9 as its one constraint)."""
-
-    def __init__(self, constrained=False, d=3):
-        super().__init__(n_var=d, n_obj=2, n_ieq_constr=int(constrained), xl=np.zeros(d), xu=np.ones(d))
-
-    def _evaluate(self, X, out, *args, **kwargs):
-        g = 1 + np.sum((X[:, 1:] - 0.5) ** 2, axis=1)
-        out["F"] = np.column_stack([g * X[:, 0], g * (1 - X[:, 0])])
-        if self.n_ieq_constr:
-            out["G"] = X[:, :1] - 0.9
+from tradeoff_problem import TradeOff
 
 
 def _seen(problem) -> Evaluated:
@@ -48,7 +34,7 @@ def _distance_from_front(problem, X, seen):
 
 
 def test_the_exploring_pick_leaves_the_trust_region():
-    p = _Bowl()
+    p = TradeOff()
     seen = _seen(p)
     local, exploring = ({}, {})
     for explore_picks, out in ((0, local), (1, exploring)):
@@ -67,7 +53,7 @@ def test_the_exploring_pick_leaves_the_trust_region():
                          [(0.05, 1, 1), (0.05, 0, 0), (0.1, 1, 0), (1.0, 1, 0), (None, 1, 0), (0.05, 3, 3)])
 def test_the_plan_has_an_exploring_search_only_while_the_trust_region_is_at_its_floor(
         radius, explore_picks, expected):
-    p = _Bowl()
+    p = TradeOff()
     alg = _algorithm(explore_picks, radius or 0.05)
     alg.start(p, 0)
     plans = alg._plan(_seen(p), 6, radius, 0)
@@ -82,7 +68,7 @@ def test_the_plan_has_an_exploring_search_only_while_the_trust_region_is_at_its_
 
 
 def test_the_unconstrained_picks_stay_last_in_the_batch():
-    p = _Bowl(constrained=True)
+    p = TradeOff(limit=0.9)
     alg = _algorithm(1, unconstrained_picks=2)
     alg.start(p, 0)
     plans = alg._plan(_seen(p), 6, 0.05, 2)
@@ -133,7 +119,7 @@ def test_exploring_picks_stop_once_a_window_of_them_adds_nothing_to_the_front():
 
 
 def test_a_run_records_its_exploring_picks_and_stops_them():
-    p = _Bowl()
+    p = TradeOff()
     seen = _seen(p)
     alg = _algorithm(1)
     alg.start(p, 0)

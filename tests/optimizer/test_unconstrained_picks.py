@@ -3,24 +3,10 @@ predicts infeasible but the unconstrained front can still improve, and leave unc
 problems alone."""
 
 import numpy as np
-from pymoo.core.problem import Problem
 
 from surrogate_mdo.optimizer.algorithms import Evaluated, SurrogateNSGA2, latin_hypercube
 from surrogate_mdo.optimizer.settings import GP, Infill, TrustRegion
-
-
-class _HalfFeasible(Problem):
-    """The trade-off is in x0, the other inputs have their optimum at 0.5, and only x0 <= 0.5
-    is feasible."""
-
-    def __init__(self, constrained=True, d=3):
-        super().__init__(n_var=d, n_obj=2, n_ieq_constr=int(constrained), xl=np.zeros(d), xu=np.ones(d))
-
-    def _evaluate(self, X, out, *args, **kwargs):
-        g = 1 + np.sum((X[:, 1:] - 0.5) ** 2, axis=1)
-        out["F"] = np.column_stack([g * X[:, 0], g * (1 - X[:, 0])])
-        if self.n_ieq_constr:
-            out["G"] = X[:, :1] - 0.5
+from tradeoff_problem import TradeOff
 
 
 def _seen(problem) -> Evaluated:
@@ -42,7 +28,7 @@ def _propose(problem, unconstrained_picks):
 
 
 def test_unconstrained_picks_explore_beyond_the_predicted_feasible_region():
-    p = _HalfFeasible()
+    p = TradeOff(limit=0.5)
     feasibility_first = _propose(p, 0)
     mixed = _propose(p, 3)
     assert feasibility_first.shape == mixed.shape == (6, 3)
@@ -53,5 +39,5 @@ def test_unconstrained_picks_explore_beyond_the_predicted_feasible_region():
 
 
 def test_unconstrained_picks_change_nothing_without_constraints():
-    p = _HalfFeasible(constrained=False)
+    p = TradeOff()
     assert np.array_equal(_propose(p, 0), _propose(p, 3))
