@@ -30,9 +30,10 @@ successful designs, so that a region the constraint GPs wrongly predict infeasib
 evaluated. While the trust region has collapsed to its floor, one pick of each batch
 (``Infill.explore_picks``) comes from a search of the whole box on the lower confidence bound,
 so that a run can leave the basin of the front it found first; it stops once three batches of
-such picks have added nothing to the front (``infill.explore_due``). Each cycle also records how well the models predicted the batch just evaluated
-(Kendall's tau, error over the output's sd; ``model_choice``), and can choose per output between
-the GP and an RBF with a polynomial tail by that score (``GP.models``).
+such picks have added nothing to the front (``infill.explore_due``). Each cycle also records
+how well the models predicted the batch just evaluated (Kendall's tau, error over the output's
+sd; ``model_choice``), and can choose per output between the GP and an RBF with a polynomial
+tail by that score (``GP.models``).
 Settings come in three groups, ``GP``, ``TrustRegion`` and ``Infill`` (``settings``).
 Baselines on the same evaluation and archive path (``baselines``): ``NSGA2Baseline`` (plain
 NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).

@@ -1,9 +1,9 @@
 """The surrogate-assisted NSGA-II that ``optimize`` drives (its two baselines are in ``baselines``).
 
-Each algorithm proposes the designs of one cycle. ``propose(cycle, q, seen, rng, warm)`` gets everything
-evaluated in earlier cycles and the cycle's own generator; stateless algorithms (the surrogate
-one, LHS) are asked only for cycles the archive does not yet hold, stateful ones (plain NSGA-II)
-are replayed through every cycle so their internal state is rebuilt on resume.
+Each algorithm proposes the designs of one cycle. ``propose(cycle, q, seen, rng, warm)`` gets
+everything evaluated in earlier cycles and the cycle's own generator; stateless algorithms (the
+surrogate one, LHS) are asked only for cycles the archive does not yet hold, stateful ones (plain
+NSGA-II) are replayed through every cycle so their internal state is rebuilt on resume.
 """
 
 from __future__ import annotations
