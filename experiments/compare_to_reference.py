@@ -11,8 +11,10 @@ bar does not move when the driver changes. NSGA-II runs until it reaches the hyp
 surrogate run reached, or ``--nsga2-evaluations``; it records, after each generation, its
 evaluations, wall time and the hypervolume of the feasible set of everything it evaluated.
 Both are measured side by side in one run of this script. Hypervolumes are fractions of the
-reference front's (same reference point). Writes table.csv (with the per-phase times of the last
-cycle and of the whole run), table.md, hv_vs_evaluations.png and phases-seed<N>.csv (per cycle).
+reference front's (same reference point); each is also split into the reference front's share up
+to the largest payload the run reached and the run's quality within it (``_payload_reach``).
+Writes table.csv (with the per-phase times of the last cycle and of the whole run), table.md,
+hv_vs_evaluations.png and phases-seed<N>.csv (per cycle).
 """
 
 from __future__ import annotations
@@ -29,7 +31,8 @@ from pymoo.core.problem import Problem
 
 from surrogate_mdo.experiment import load_experiment
 from surrogate_mdo.optimizer import hypervolume, non_dominated, optimize
-from surrogate_mdo.optimizer.hv import feasible_mask
+from surrogate_mdo.launcher_problem import natural_objectives
+from surrogate_mdo.optimizer.hv import extent_share, feasible_mask
 
 CHECKPOINTS = (100, 200, 300)
 
@@ -112,6 +115,8 @@ def main() -> None:
     problem = exp.problem()
     reference = json.loads((Path(args.reference) / "reference.json").read_text())
     ref, hv_ref = np.array(reference["ref_point"]), reference["hypervolume"]
+    front = pd.read_csv(Path(args.reference) / "front.csv")
+    F_ref = natural_objectives(front[[o.name for o in problem.objectives]].to_numpy())  # payload negated again
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     curves, rows = [], []
@@ -133,7 +138,8 @@ def main() -> None:
                "nsga2_evaluations_to_reach": int(hit.n_evaluations.iloc[0]) if len(hit) else None,
                "nsga2_wall_time_to_reach_s": float(hit.wall_time_s.iloc[0]) if len(hit) else None,
                "nsga2_hv_at_end": float(nsga.hypervolume.iloc[-1]), "nsga2_evaluations_run": int(nsga.n_evaluations.iloc[-1]),
-               "nsga2_wall_time_run_s": float(nsga.wall_time_s.iloc[-1]), **_phases(res)}
+               "nsga2_wall_time_run_s": float(nsga.wall_time_s.iloc[-1]), **_payload_reach(res, F_ref, ref),
+               **_phases(res)}
         rows.append(row)
         _phase_table(res).to_csv(out / f"phases-seed{seed}.csv", index=False)
         nsga.to_csv(out / f"nsga2-seed{seed}.csv", index=False)
@@ -141,10 +147,12 @@ def main() -> None:
     table = pd.DataFrame(rows)
     table.to_csv(out / "table.csv", index=False)
     hv_col = f"hv@{args.budget}" if f"hv@{args.budget}" in table else "hv@300"
-    lines = ["| seed | surrogate HV (fraction of reference) | surrogate wall s | NSGA-II evaluations to reach it |"
-             " NSGA-II wall s to reach it |", "|---|---|---|---|---|"]
+    lines = ["| seed | surrogate HV (fraction of reference) | largest payload kg | reference HV share up to it |"
+             " HV within it | surrogate wall s | NSGA-II evaluations to reach it | NSGA-II wall s to reach it |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():
-        lines.append(f"| {r.seed} | {table.loc[r.Index, hv_col]:.3f} | "
+        lines.append(f"| {r.seed} | {table.loc[r.Index, hv_col]:.3f} | {r.largest_payload_kg:.0f} | "
+                     f"{r.reference_share_to_largest_payload:.3f} | {r.hv_within_payload_reached:.3f} | "
                      f"{r.surrogate_wall_time_s:.0f} | {r.nsga2_evaluations_to_reach or 'not reached'} | "
                      f"{'' if r.nsga2_wall_time_to_reach_s is None or pd.isna(r.nsga2_wall_time_to_reach_s) else f'{r.nsga2_wall_time_to_reach_s:.0f}'} |")
     v = table[hv_col].to_numpy()
@@ -155,6 +163,20 @@ def main() -> None:
     from surrogate_mdo.plots.study import plot_hypervolume_bands
     plot_hypervolume_bands({"surrogate-assisted NSGA-II": curves}, out / "hv_vs_evaluations.png", reference_hv=1.0)
     print(f"wrote {out}")
+
+
+def _payload_reach(res, F_ref: np.ndarray, ref: np.ndarray) -> dict:
+    """How far the feasible front reached along the payload, and the split of its hypervolume
+    (over the reference front's) into the reference's share up to that payload and the quality
+    within it (``extent_share``): on the launcher the first, not the second, is what most runs
+    lack."""
+    F = res.F[feasible_mask(res.G, res.status)]
+    if not len(F):
+        return {"largest_payload_kg": 0.0, "reference_share_to_largest_payload": 0.0, "hv_within_payload_reached": 0.0}
+    share = extent_share(F, F_ref, ref, 0)
+    hv = hypervolume(F, ref) / hypervolume(F_ref, ref)
+    return {"largest_payload_kg": float(-F[:, 0].min()), "reference_share_to_largest_payload": share,
+            "hv_within_payload_reached": hv / share if share else 0.0}
 
 
 def _phase_table(res) -> pd.DataFrame:

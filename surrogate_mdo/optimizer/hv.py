@@ -32,3 +32,17 @@ def feasible_mask(G: np.ndarray, status: np.ndarray) -> np.ndarray:
         return ok
     with np.errstate(invalid="ignore"):
         return ok & np.all(np.nan_to_num(G, nan=np.inf) <= 0.0, axis=1)
+
+
+def extent_share(F: np.ndarray, F_ref: np.ndarray, ref_point: np.ndarray, k: int) -> float:
+    """The share of ``F_ref``'s hypervolume that lies within the extent ``F`` reached along
+    objective ``k``: the hypervolume of the reference points no better in ``k`` than F's best,
+    over the whole reference front's. A run's hypervolume over the reference front's is this
+    share times its quality within that extent (``hypervolume(F) / `` the restricted
+    reference's), so the two tell a front that is short at one end from one that is poor
+    throughout."""
+    F, F_ref = np.asarray(F, float), np.asarray(F_ref, float)
+    whole = hypervolume(F_ref, ref_point)
+    if len(F) == 0 or whole == 0.0:
+        return 0.0
+    return hypervolume(F_ref[F_ref[:, k] >= F[:, k].min()], ref_point) / whole
