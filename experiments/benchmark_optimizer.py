@@ -15,7 +15,8 @@ problem's fixed reference point (``surrogate_mdo.optimizer.benchmarks``). This e
 through ``optimize`` with a SQLite archive per run (kept under archives/ for diagnosis); the peers
 run their own loops (experiments/optimizer_peers.py). Raw curves are appended to runs.csv as each
 run ends, and runs already there are skipped, so an interrupted benchmark continues where it
-stopped. Writes runs.csv, table.md, table.csv and hv_vs_evaluations.png.
+stopped. Writes runs.csv, table.md, table.csv, hv_vs_evaluations.png and environment.json (the package
+versions and the machine of the latest runs, ``surrogate_mdo.environment``).
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from optimizer_peers import PEERS, available, run_peer  # noqa: E402
 
+from surrogate_mdo.environment import environment  # noqa: E402
 from surrogate_mdo.optimizer import GP, Infill, SurrogateNSGA2, TrustRegion, hypervolume, optimize  # noqa: E402
 from surrogate_mdo.optimizer.algorithms import latin_hypercube  # noqa: E402
 from surrogate_mdo.optimizer.benchmarks import BENCHMARKS, reference_front  # noqa: E402
@@ -242,6 +244,8 @@ def main(argv=None) -> int:
         runs_csv = out / "runs.csv"
         done = pd.read_csv(runs_csv) if runs_csv.exists() else pd.DataFrame(columns=["problem", "method", "seed", "budget"])
         plan = [] if args.summarise_only else _plan(args, done)
+        if plan:   # the environment of the latest runs (runs.csv may hold rows of earlier ones)
+            (out / "environment.json").write_text(json.dumps(environment(), indent=1) + "\n")
 
         def record(row):
             print(f"{row['problem']:12s} {row['method']:18s} seed {row['seed']}: HV/HV* = {row['final_hv_norm']:.3f}"

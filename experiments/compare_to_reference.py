@@ -14,6 +14,7 @@ Both are measured side by side in one run of this script. Hypervolumes are fract
 reference front's (same reference point); each is also split into the reference front's share up
 to the largest payload the run reached and the run's quality within it (``_payload_reach``).
 Writes table.csv (with the per-phase times of the last cycle and of the whole run), table.md,
+environment.json (``surrogate_mdo.environment``: the package versions and the machine),
 hv_vs_evaluations.png and phases-seed<N>.csv (per cycle).
 """
 
@@ -29,6 +30,7 @@ import numpy as np
 import pandas as pd
 from pymoo.core.problem import Problem
 
+from surrogate_mdo.environment import environment
 from surrogate_mdo.experiment import load_experiment
 from surrogate_mdo.optimizer import hypervolume, non_dominated, optimize
 from surrogate_mdo.launcher_problem import natural_objectives
@@ -119,6 +121,7 @@ def main() -> None:
     F_ref = natural_objectives(front[[o.name for o in problem.objectives]].to_numpy())  # payload negated again
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    (out / "environment.json").write_text(json.dumps(environment(), indent=1) + "\n")
     curves, rows = [], []
     for seed in args.seeds:
         archive = out / f"surrogate-seed{seed}.sqlite"

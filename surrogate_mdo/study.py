@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from surrogate_mdo import run_folder as rf
+from surrogate_mdo.environment import machine, package_versions
 from surrogate_mdo.errors import InputError
 from surrogate_mdo.experiment import Experiment, load_experiment
 from surrogate_mdo.run_folder import ARCHIVE, CONFIG
@@ -36,18 +37,6 @@ class RunInterrupted(KeyboardInterrupt):
 
 def _iso(t: float) -> str:
     return datetime.fromtimestamp(t, timezone.utc).isoformat(timespec="seconds")
-
-
-def _versions() -> dict:
-    from importlib import metadata
-    import platform
-    out = {"python": platform.python_version()}
-    for pkg in ("surrogate_mdo", "numpy", "scipy", "pandas", "matplotlib", "pymoo", "scikit-learn", "numba"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = None
-    return out
 
 
 def locked(run_dir: Path):
@@ -187,7 +176,8 @@ def _resume_locked(run_dir: Path, display, force: bool):
                "started": _iso(t0), "t_start": t0, "outcome": "running",
                "evaluations_at_start": sum(v for k, v in counts.items() if k != "pending")}
     manifest.setdefault("sessions", []).append(session)
-    manifest["versions"] = _versions()
+    manifest["versions"] = package_versions()
+    manifest["machine"] = machine()
     rf.write_manifest(run_dir, manifest)
     outcome = "error"
     try:

@@ -1,0 +1,47 @@
+"""What a run's numbers depend on beyond its inputs and seed: the package versions and the machine.
+
+The same seed gives the same archive on one machine with one set of packages, whatever the BLAS
+thread count and the number of workers. Another machine or another build of the numerical
+packages can give another study: the first different rounding in a GP fit or a trajectory sends
+the chaotic search elsewhere (results/optimizer/benchmark_validation.md, session 16). So every
+run folder's manifest and every experiment script's output folder carries this record, and a
+difference in it is the first thing to look for when a study does not repeat.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+from importlib import metadata
+from pathlib import Path
+
+PACKAGES = ("surrogate_mdo", "numpy", "scipy", "pandas", "matplotlib", "pymoo", "scikit-learn", "numba",
+            "llvmlite", "threadpoolctl")
+
+
+def package_versions() -> dict:
+    """Python's version and each numerical package's (None where it is not installed)."""
+    out = {"python": platform.python_version()}
+    for pkg in PACKAGES:
+        try:
+            out[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            out[pkg] = None
+    return out
+
+
+def machine() -> dict:
+    """The operating system, the architecture, the processor's model name (Linux) and core count."""
+    model = platform.processor() or None
+    cpuinfo = Path("/proc/cpuinfo")
+    if cpuinfo.is_file():
+        for line in cpuinfo.read_text(errors="replace").splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    return {"system": platform.system(), "machine": platform.machine(), "processor": model,
+            "cpu_count": os.cpu_count()}
+
+
+def environment() -> dict:
+    return {"versions": package_versions(), "machine": machine()}
