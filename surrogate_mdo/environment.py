@@ -3,9 +3,10 @@
 The same seed gives the same archive on one machine with one set of packages, whatever the BLAS
 thread count and the number of workers. Another machine or another build of the numerical
 packages can give another study: the first different rounding in a GP fit or a trajectory sends
-the chaotic search elsewhere (results/optimizer/benchmark_validation.md, session 16). So every
-run folder's manifest and every experiment script's output folder carries this record, and a
-difference in it is the first thing to look for when a study does not repeat.
+the chaotic search elsewhere (results/optimizer/benchmark_validation.md, session 16). So a run
+folder's manifest records the package versions and each session's machine, the output folders of
+experiments/compare_to_reference.py and benchmark_optimizer.py hold both (environment.json), and a
+difference there is the first thing to look for when a study does not repeat.
 """
 
 from __future__ import annotations

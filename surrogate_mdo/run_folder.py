@@ -4,7 +4,7 @@
                            mission_file and design_space_file point to the copies beside it
     RUN/mission.toml       copy of the mission the run was started with
     RUN/design_space.toml  copy of the design space the run was started with
-    RUN/manifest.json      identity, package versions and machine, sessions (start, end, outcome), counts
+    RUN/manifest.json      identity, package versions, sessions (machine, start, end, outcome), counts
     RUN/archive.sqlite     every true evaluation and its outputs (the optimizer's archive)
     RUN/evaluations.csv, pareto.csv, history.csv, *.png   drawn from the archive alone
 

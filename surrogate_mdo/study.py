@@ -172,12 +172,12 @@ def _resume_locked(run_dir: Path, display, force: bool):
     counts, last = _counts(run_dir)
     _close_sessions_of_the_dead(manifest, last)
     t0 = time.time()
-    session = {"command": " ".join(sys.argv), "pid": os.getpid(), "host": socket.gethostname(),
+    # each session's own machine: a run resumed elsewhere continues another machine's study
+    session = {"command": " ".join(sys.argv), "pid": os.getpid(), "host": socket.gethostname(), "machine": machine(),
                "started": _iso(t0), "t_start": t0, "outcome": "running",
                "evaluations_at_start": sum(v for k, v in counts.items() if k != "pending")}
     manifest.setdefault("sessions", []).append(session)
     manifest["versions"] = package_versions()
-    manifest["machine"] = machine()
     rf.write_manifest(run_dir, manifest)
     outcome = "error"
     try:

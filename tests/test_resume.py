@@ -97,6 +97,8 @@ def test_kill_9_inside_an_infill_batch_then_cli_resume(reference, tmp_path):
     assert (out / "evaluations.csv").read_bytes() == expected
     sessions = json.loads((out / "manifest.json").read_text())["sessions"]
     assert [s["outcome"] for s in sessions] == ["killed", "finished"]
+    # each session names the machine it ran on: a resume elsewhere would continue another's study
+    assert all(s["machine"]["cpu_count"] == os.cpu_count() for s in sessions)
 
 
 def test_ctrl_c_inside_an_infill_batch_stops_cleanly_and_resumes(reference, tmp_path):
