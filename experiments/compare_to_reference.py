@@ -156,8 +156,8 @@ def main() -> None:
     for r in table.itertuples():
         lines.append(f"| {r.seed} | {table.loc[r.Index, hv_col]:.3f} | {r.largest_payload_kg:.0f} | "
                      f"{r.reference_share_to_largest_payload:.3f} | {r.hv_within_payload_reached:.3f} | "
-                     f"{r.surrogate_wall_time_s:.0f} | {r.nsga2_evaluations_to_reach or 'not reached'} | "
-                     f"{'' if r.nsga2_wall_time_to_reach_s is None or pd.isna(r.nsga2_wall_time_to_reach_s) else f'{r.nsga2_wall_time_to_reach_s:.0f}'} |")
+                     f"{r.surrogate_wall_time_s:.0f} | {_or_blank(r.nsga2_evaluations_to_reach, 'not reached')} | "
+                     f"{_or_blank(r.nsga2_wall_time_to_reach_s, '')} |")
     v = table[hv_col].to_numpy()
     lines.append(f"\nmedian {np.median(v):.3f}, worst {v.min():.3f} of the reference front's HV at {args.budget} evaluations; "
                  f"surrogate wall time median {table.surrogate_wall_time_s.median():.0f} s, max {table.surrogate_wall_time_s.max():.0f} s")
@@ -166,6 +166,12 @@ def main() -> None:
     from surrogate_mdo.plots.study import plot_hypervolume_bands
     plot_hypervolume_bands({"surrogate-assisted NSGA-II": curves}, out / "hv_vs_evaluations.png", reference_hv=1.0)
     print(f"wrote {out}")
+
+
+def _or_blank(value, blank: str) -> str:
+    """A count or a time in whole units; ``blank`` where NSGA-II did not reach the HV (None, or NaN
+    once a column holds floats)."""
+    return blank if value is None or pd.isna(value) else f"{float(value):.0f}"
 
 
 def _payload_reach(res, F_ref: np.ndarray, ref: np.ndarray) -> dict:
