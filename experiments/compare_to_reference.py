@@ -141,7 +141,7 @@ def main() -> None:
                "nsga2_evaluations_to_reach": int(hit.n_evaluations.iloc[0]) if len(hit) else None,
                "nsga2_wall_time_to_reach_s": float(hit.wall_time_s.iloc[0]) if len(hit) else None,
                "nsga2_hv_at_end": float(nsga.hypervolume.iloc[-1]), "nsga2_evaluations_run": int(nsga.n_evaluations.iloc[-1]),
-               "nsga2_wall_time_run_s": float(nsga.wall_time_s.iloc[-1]), **_payload_reach(res, F_ref, ref),
+               "nsga2_wall_time_run_s": float(nsga.wall_time_s.iloc[-1]), **_payload_reach(res, F_ref, ref, reached),
                **_phases(res)}
         rows.append(row)
         _phase_table(res).to_csv(out / f"phases-seed{seed}.csv", index=False)
@@ -174,18 +174,17 @@ def _or_blank(value, blank: str) -> str:
     return blank if value is None or pd.isna(value) else f"{float(value):.0f}"
 
 
-def _payload_reach(res, F_ref: np.ndarray, ref: np.ndarray) -> dict:
-    """How far the feasible front reached along the payload, and the split of its hypervolume
-    (over the reference front's) into the reference's share up to that payload and the quality
-    within it (``extent_share``): on the launcher the first, not the second, is what most runs
-    lack."""
+def _payload_reach(res, F_ref: np.ndarray, ref: np.ndarray, reached: float) -> dict:
+    """How far the feasible front reached along the payload, and the split of ``reached`` (its
+    hypervolume over the reference front's) into the reference's share up to that payload and the
+    quality within it (``extent_share``): on the launcher the first, not the second, is what most
+    runs lack."""
     F = res.F[feasible_mask(res.G, res.status)]
     if not len(F):
         return {"largest_payload_kg": 0.0, "reference_share_to_largest_payload": 0.0, "hv_within_payload_reached": 0.0}
     share = extent_share(F, F_ref, ref, 0)
-    hv = hypervolume(F, ref) / hypervolume(F_ref, ref)
     return {"largest_payload_kg": float(-F[:, 0].min()), "reference_share_to_largest_payload": share,
-            "hv_within_payload_reached": hv / share if share else 0.0}
+            "hv_within_payload_reached": reached / share if share else 0.0}
 
 
 def _phase_table(res) -> pd.DataFrame:
