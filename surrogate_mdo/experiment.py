@@ -30,8 +30,9 @@ from surrogate_mdo.params import build, param, read_toml, section
 
 
 # Every default below is SurrogateNSGA2's own (tested equal), so the launcher runs on the one set
-# of defaults the benchmark validated. The names of gp.GP_KERNELS and gp.GP_SELECTIONS are spelt out (tested) because
-# importing the optimizer here would cost every experiment load some 3 s.
+# of defaults the benchmark validated. The names of gp.GP_KERNELS, gp.GP_SELECTIONS and
+# surrogate.CONSTRAINT_WARPS are spelt out (tested) because importing the optimizer here would
+# cost every experiment load some 3 s.
 @dataclass(frozen=True)
 class GPSection:
     kernel: str = param("matern+matern", choices=("matern", "matern+matern", "matern+quadratic"),
@@ -43,6 +44,8 @@ class GPSection:
     select: str = param("leave_one_out", choices=("likelihood", "leave_one_out"),
                         doc="which optimum of the hyperparameter fit each GP uses: the best "
                         "leave-one-out predictions, or the highest likelihood")
+    constraint_warp: str = param("bilog", choices=("bilog", "none"),
+                                 doc="each constraint's GP models sign(g) log(1 + |g|) (bilog), or g itself (none)")
 
 
 @dataclass(frozen=True)
@@ -92,7 +95,8 @@ def surrogate_algorithm(o: OptimizerSettings):
     return SurrogateNSGA2(n_initial=o.n_initial or None, batch_size=o.batch_size, pop_size=o.pop_size,
                           generations=o.generations, polish_rounds=o.polish_rounds,
                           gp=GP(kernel=o.gp.kernel, restarts=o.gp.restarts,
-                                max_fit_points=o.gp.max_fit_points, select=o.gp.select),
+                                max_fit_points=o.gp.max_fit_points, select=o.gp.select,
+                                constraint_warp=o.gp.constraint_warp),
                           trust_region=TrustRegion(radius=o.trust_region.radius or None,
                                                    radius_max=o.trust_region.radius_max),
                           infill=Infill(criterion=o.infill.criterion, beta=o.infill.beta,

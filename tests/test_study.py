@@ -70,15 +70,16 @@ def test_experiment_defaults_are_the_optimizers_own(tmp_path):
     assert algorithm.gp.kernel == "matern" and algorithm.gp.restarts == 0 and algorithm.batch_size == 6
 
 
-@pytest.mark.parametrize("name, offered", [("kernel", "GP_KERNELS"), ("select", "GP_SELECTIONS")])
-def test_experiment_offers_every_gp_choice(name, offered):
+@pytest.mark.parametrize("name, module, offered", [("kernel", "gp", "GP_KERNELS"), ("select", "gp", "GP_SELECTIONS"),
+                                                   ("constraint_warp", "surrogate", "CONSTRAINT_WARPS")])
+def test_experiment_offers_every_gp_choice(name, module, offered):
     from dataclasses import fields
+    from importlib import import_module
 
     from surrogate_mdo.experiment import GPSection
-    from surrogate_mdo.optimizer import gp
 
     field = next(f for f in fields(GPSection) if f.name == name)
-    assert tuple(field.metadata["choices"]) == getattr(gp, offered)
+    assert tuple(field.metadata["choices"]) == getattr(import_module(f"surrogate_mdo.optimizer.{module}"), offered)
 
 
 @pytest.mark.parametrize("text, key", [
@@ -87,6 +88,7 @@ def test_experiment_offers_every_gp_choice(name, offered):
     ("[optimizer.infill]\ncriterion = 'magic'\n", "optimizer.infill.criterion"),
     ("[optimizer.gp]\nkernel = 'rbf'\n", "optimizer.gp.kernel"),
     ("[optimizer.gp]\nselect = 'aic'\n", "optimizer.gp.select"),
+    ("[optimizer.gp]\nconstraint_warp = 'log'\n", "optimizer.gp.constraint_warp"),
     ("[optimizer]\ngp_restarts = 2\n", "optimizer.gp_restarts"),
     ("[optimizer]\ninfill = 'hvi_lcb'\n", "optimizer.infill"),
     ("[optimizer.trust_region]\nradius_max = 3.0\n", "optimizer.trust_region.radius_max"),

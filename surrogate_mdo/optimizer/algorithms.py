@@ -172,7 +172,7 @@ class SurrogateNSGA2:
         restarts = gp.restarts if theta_prev is None or cycle % GP.RESTART_EVERY == 0 else 0
         s = SurrogateSet(p, GPSettings(restarts=restarts, max_fit_points=gp.max_fit_points, max_iter=gp.max_iter,
                                        noise_bounds=(1e-9, GP.NOISE_MAX), kernel=gp.kernel, select=gp.select),
-                         families=gp.models)
+                         families=gp.models, constraint_warp=gp.constraint_warp)
         if cycle == 0 or seen.ok.sum() < 3:
             return Proposal(X=s.from_unit(latin_hypercube(q, p.n_var, rng)))
         t0 = time.perf_counter()

@@ -12,7 +12,7 @@ from typing import ClassVar
 
 from .gp import GP_KERNELS, GP_SELECTIONS
 from .infill import INFILL_CRITERIA
-from .surrogate import MODEL_FAMILIES
+from .surrogate import CONSTRAINT_WARPS, MODEL_FAMILIES
 
 HV_BOXES = ("run", "union", "front")
 
@@ -54,6 +54,12 @@ class GP:
                   0.696 of the reference front's HV and the worst seed from 0.0 (no feasible design
                   in 300 evaluations) to 0.415; the protocol's medians moved by 0.0002-0.057 both
                   ways (OSY and bnh unchanged)
+    constraint_warp  "bilog" (default): each constraint's GP models sign(g) log(1 + |g|), and its
+                  predictions are mapped back (``surrogate``); "none": g as it is. The sign, and so
+                  the feasible boundary, is kept; designs far out are compressed. On welded_beam
+                  (10 seeds) the median rose from 0.837 to 0.909 of HV*, the worst seed from 0.496
+                  to 0.670; OSY's seed 3, stalled at 0.420, reached 0.994; C2-DTLZ2's seed 0 rose
+                  from 0.848 to 0.983 (results/optimizer/benchmark_validation.md, "Session 17")
     """
 
     MODEL_WINDOW: ClassVar[int] = 5
@@ -69,8 +75,11 @@ class GP:
     max_iter: int = 100
     models: tuple[str, ...] = ("gp",)
     select: str = "leave_one_out"
+    constraint_warp: str = "bilog"
 
     def __post_init__(self):
+        if self.constraint_warp not in CONSTRAINT_WARPS:
+            raise ValueError(f"unknown GP constraint_warp {self.constraint_warp!r}; choose from {CONSTRAINT_WARPS}")
         if self.kernel not in GP_KERNELS:
             raise ValueError(f"unknown GP kernel {self.kernel!r}; choose from {GP_KERNELS}")
         if self.select not in GP_SELECTIONS:

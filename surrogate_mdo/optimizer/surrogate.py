@@ -1,5 +1,13 @@
 """The surrogates of a problem: one model per modelled objective and constraint, plus a failure
 model, fitted side by side and predicted together (the GPs themselves are in ``gp``).
+
+A constraint is modelled, by default, as its bilog ``sign(g) log(1 + |g|)`` (Eriksson and
+Poloczek, "Scalable constrained Bayesian optimization", AISTATS 2021; BoTorch's ``Bilog``
+outcome transform), and its predictions are mapped back. The transform keeps the sign, so the
+feasible boundary g = 0 is where it was, and it spreads the values near that boundary while
+compressing designs that violate a constraint by orders of magnitude. Standardised as they come,
+welded_beam's shear-stress constraint (median |g| 0.7, largest 1.3e4) left the boundary below the
+GPs' noise floor.
 """
 
 from __future__ import annotations
@@ -49,6 +57,15 @@ class OutputRBF:
 
 
 MODEL_FAMILIES = ("gp", "rbf")
+CONSTRAINT_WARPS = ("bilog", "none")
+
+
+def bilog(y):
+    return np.sign(y) * np.log1p(np.abs(y))
+
+
+def bilog_inverse(z):
+    return np.sign(z) * np.expm1(np.abs(z))
 
 
 def output_keys(n_obj: int, n_constr: int) -> list[str]:
@@ -63,13 +80,19 @@ class SurrogateSet:
     is used as an extra constraint (<= 0), so the search steers away from regions that failed.
     """
 
-    def __init__(self, problem, settings: GPSettings, families: tuple[str, ...] = ("gp",)):
+    def __init__(self, problem, settings: GPSettings, families: tuple[str, ...] = ("gp",),
+                 constraint_warp: str = "bilog"):
+        if constraint_warp not in CONSTRAINT_WARPS:
+            raise ValueError(f"unknown constraint warp {constraint_warp!r}; choose from {CONSTRAINT_WARPS}")
         self.families = families
         self.problem = problem
         self.settings = settings
         self.xl, self.xu = np.asarray(problem.xl, float), np.asarray(problem.xu, float)
         self.keys = output_keys(problem.n_obj, problem.n_ieq_constr)
         self.exact = sorted(exact_output_indices(problem))
+        # keys of the outputs modelled as their bilog: the modelled constraints
+        self.warped = ({key for j, key in enumerate(self.keys) if j >= problem.n_obj and j not in self.exact}
+                       if constraint_warp == "bilog" else set())
         self.models: dict[str, OutputGP] = {}
         self.rbf: dict[str, OutputRBF] = {}
         self.choice: dict[str, str] = {}  # output key -> model family used by predict (default "gp")
@@ -94,7 +117,8 @@ class SurrogateSet:
         warm = warm or {}
         U = self.to_unit(X)
         d = U.shape[1]
-        jobs = [(key, U[ok], Y[ok, j]) for j, key in enumerate(self.keys) if j not in self.exact]
+        jobs = [(key, U[ok], bilog(Y[ok, j]) if key in self.warped else Y[ok, j])
+                for j, key in enumerate(self.keys) if j not in self.exact]
         if not np.all(ok):
             jobs.append((FAILURE_KEY, U, np.where(ok, -1.0, 1.0)))
         seeds = rng.integers(2**63 - 1, size=len(jobs))
@@ -138,7 +162,7 @@ class SurrogateSet:
             mu = np.full((len(U), len(self.keys)), np.nan)
             for j, key in enumerate(self.keys):
                 if j not in self.exact:
-                    mu[:, j] = self.model(key, family).predict_mean(U)
+                    mu[:, j] = self._unwarp_mean(key, self.model(key, family).predict_mean(U))
             out[family] = mu
         return out
 
@@ -150,6 +174,9 @@ class SurrogateSet:
         errs = [np.abs(self.models[k].conditioned(U, F_train[:, j]).predict(V)[0] - F_test[:, j]) / self.models[k].scale
                 for j, k in enumerate(self.keys[: self.problem.n_obj]) if k in self.models]
         return np.array(errs).T if errs else np.zeros((len(X_test), 0))
+
+    def _unwarp_mean(self, key: str, mu: np.ndarray) -> np.ndarray:
+        return bilog_inverse(mu) if key in self.warped else mu
 
     def predict(self, X, constraint_sd: bool = True) -> "Prediction":
         """Predictions at X; ``constraint_sd=False`` leaves the constraints' sd at 0 instead of
@@ -164,9 +191,12 @@ class SurrogateSet:
             if j in exact:
                 mu[:, j] = exact[j]
             elif j < n_obj or constraint_sd:
-                mu[:, j], sd[:, j] = self.model(key).predict(U)
+                m, sd[:, j] = self.model(key).predict(U)
+                mu[:, j] = self._unwarp_mean(key, m)
+                if key in self.warped:  # to first order: the slope of the inverse times the sd
+                    sd[:, j] *= np.exp(np.abs(m))
             else:
-                mu[:, j] = self.model(key).predict_mean(U)
+                mu[:, j] = self._unwarp_mean(key, self.model(key).predict_mean(U))
         fail = self.models[FAILURE_KEY].predict_mean(U) if self.has_failure_model else None
         relative = [sd[:, j] / self.models[k].prior_sd for j, k in enumerate(self.keys[:n_obj])
                     if k in self.models and self.choice.get(k, "gp") == "gp"]
