@@ -46,9 +46,10 @@ one unit of it (``orbit_reserve_scales_mps``: 28 m/s per 100 km of perigee at 40
 is untouched, so the sign of every g, the feasible set and pymoo's constraint violation (the sum
 of the positive parts) are those of the bare values.
 
-Every measure g is then compressed beyond +-1 (g -> sign(g) (1 + ln |g|)): the sign, and so the
-feasible set, is unchanged, and the Gaussian processes do not spend themselves on a suborbital
-design's perigee thousands of kilometres below the target, or on a large reserve (C1 at +-1).
+The measures go to the optimizer as they are: a suborbital design's perigee thousands of
+kilometres below the target gives a g in the tens. The optimizer's constraint GPs model each
+measure's bilog, sign(g) ln(1 + |g|) (``surrogate_mdo.optimizer.GP.constraint_warp``), so such
+designs do not swamp the boundary g = 0, as they would a GP of the bare values.
 
 A true evaluation that fails (see ``surrogate_mdo.true_model.evaluate``) returns NaN rows with
 status "failed" and its physical reason, the optimizer's failure convention: it is infeasible,
@@ -88,7 +89,7 @@ class Output:
 @dataclass(frozen=True)
 class ConstraintCheck:
     """One constraint of one design: ``value`` must be ``sense`` ("<=" or ">=") ``limit``.
-    ``g`` is the optimizer's measure before compression, (value - limit) / scale for "<=" and
+    ``g`` is the optimizer's measure, (value - limit) / scale for "<=" and
     (limit - value) / scale for ">=": negative or zero when met; ``margin`` is that measure
     times -scale, in the value's unit, positive when met.
 
@@ -223,14 +224,14 @@ class LauncherProblem(Problem):
         if self.reusable:
             f.append(e.touchdown_speed_mps)
         g = [c.g for c in self.constraint_checks(e)]
-        return np.array(f, float), compress(np.array(g, float))
+        return np.array(f, float), np.array(g, float)
 
     def _payload_check(self, payload_kg) -> ConstraintCheck:
         required = self.mission.payload.required_mass_kg
         return ConstraintCheck("payload", "kg", payload_kg, ">=", required, required)
 
     def _payload_constraint(self, payload_kg):
-        return compress(self._payload_check(payload_kg).g)
+        return self._payload_check(payload_kg).g
 
     def exact_outputs(self, X) -> dict[int, np.ndarray]:
         """The payload objective and constraint are the payload design variable itself."""
@@ -254,14 +255,6 @@ class LauncherProblem(Problem):
     def evaluate_design(self, x, histories: bool = False) -> Evaluation:
         """The full true-model record of one optimizer vector."""
         return evaluate(self.design(x), self.mission, reusable=self.reusable, histories=histories)
-
-
-def compress(g):
-    """g within [-1, 1] as it is, sign(g) (1 + ln |g|) beyond: same sign, C1 at +-1,
-    logarithmic growth both ways."""
-    g = np.asarray(g, float)
-    a = np.abs(g)
-    return np.where(a > 1.0, np.sign(g) * (1.0 + np.log(np.maximum(a, 1.0))), g)
 
 
 def orbit_reserve_scales_mps(altitude_m: float, eccentricity_max: float) -> tuple[float, float]:

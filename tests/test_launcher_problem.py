@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from surrogate_mdo.inputs import RECOVERY_VARIABLES, load_design_space, load_mission
-from surrogate_mdo.launcher_problem import (CONSTRAINTS, ConstraintCheck, LauncherProblem, compress,
+from surrogate_mdo.launcher_problem import (CONSTRAINTS, ConstraintCheck, LauncherProblem,
                                             natural_objectives)
 from surrogate_mdo.optimizer.evaluation import evaluate_design
 from surrogate_mdo.true_model import evaluate, reserve_delta_v_mps
@@ -38,7 +38,7 @@ def test_baseline_objectives_and_constraints(problem):
     dv_per_100_km = np.sqrt(3.986004418e14 / r) * 1e5 / (4 * r)   # d(r_p) = 4 r dv / v
     shortfall = (o.altitude_m - o.perigee_tolerance_m) / 1e5 - e.perigee_km / 100
     assert shortfall < 0 < e.stage2_delta_v_reserve_mps
-    assert G[0] == pytest.approx(compress(shortfall - e.stage2_delta_v_reserve_mps / dv_per_100_km))
+    assert G[0] == pytest.approx(shortfall - e.stage2_delta_v_reserve_mps / dv_per_100_km)
     assert natural_objectives(out["F"])[0, 0] == e.payload_kg
 
 
@@ -81,15 +81,6 @@ def test_constraint_measures_grow_with_the_violation(problem):
     assert 0 < g_short[0] < g_short[1] < g_short[2]
 
 
-def test_compression_keeps_sign_and_order():
-    g = np.array([-5000.0, -3.0, -1.0, -0.2, 0.0, 0.5, 1.0, 2.0, 50.0, 5000.0])
-    c = compress(g)
-    np.testing.assert_array_equal(np.sign(c), np.sign(g))
-    assert np.all(np.diff(c) > 0) and c[-1] < 10
-    np.testing.assert_array_equal(c[2:7], g[2:7])
-    np.testing.assert_array_equal(compress(-g), -c)
-
-
 def test_exact_outputs_equal_the_true_ones(problem):
     x = problem.vector(SPACE.baseline().replace(payload_mass_kg=120.0))
     exact = problem.exact_outputs(x[None, :])
@@ -130,7 +121,7 @@ def test_flow_separation_constrains_the_stage1_nozzle(problem, pe1_atm, separate
     ratio = design.chamber_pressure_s1_pa / (pe1_atm * ATM)
     mach = np.sqrt(2 / (gam - 1) * (ratio ** ((gam - 1) / gam) - 1))
     critical = (1.88 * mach - 1) ** -0.64
-    assert g == pytest.approx(compress((critical - pe1_atm) / critical), rel=1e-9)
+    assert g == pytest.approx((critical - pe1_atm) / critical, rel=1e-9)
     assert (g > 0) == separates
 
 
