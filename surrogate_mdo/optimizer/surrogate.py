@@ -90,7 +90,8 @@ class SurrogateSet:
         self.xl, self.xu = np.asarray(problem.xl, float), np.asarray(problem.xu, float)
         self.keys = output_keys(problem.n_obj, problem.n_ieq_constr)
         self.exact = sorted(exact_output_indices(problem))
-        # keys of the outputs modelled as their bilog: the modelled constraints
+        # keys of the outputs whose GP models their bilog: the modelled constraints (an RBF models
+        # the value itself, which its polynomial tail can reproduce exactly)
         self.warped = ({key for j, key in enumerate(self.keys) if j >= problem.n_obj and j not in self.exact}
                        if constraint_warp == "bilog" else set())
         self.models: dict[str, OutputGP] = {}
@@ -117,8 +118,7 @@ class SurrogateSet:
         warm = warm or {}
         U = self.to_unit(X)
         d = U.shape[1]
-        jobs = [(key, U[ok], bilog(Y[ok, j]) if key in self.warped else Y[ok, j])
-                for j, key in enumerate(self.keys) if j not in self.exact]
+        jobs = [(key, U[ok], Y[ok, j]) for j, key in enumerate(self.keys) if j not in self.exact]
         if not np.all(ok):
             jobs.append((FAILURE_KEY, U, np.where(ok, -1.0, 1.0)))
         seeds = rng.integers(2**63 - 1, size=len(jobs))
@@ -128,6 +128,7 @@ class SurrogateSet:
         def fit_one(job, seed):
             key, U_fit, y = job
             model = OutputGP(d, self.settings)
+            y = bilog(y) if key in self.warped else y
             return key, model, model.fit(U_fit, y, np.random.default_rng(seed), warm.get(key))
 
         fitted = []
@@ -162,7 +163,7 @@ class SurrogateSet:
             mu = np.full((len(U), len(self.keys)), np.nan)
             for j, key in enumerate(self.keys):
                 if j not in self.exact:
-                    mu[:, j] = self._unwarp_mean(key, self.model(key, family).predict_mean(U))
+                    mu[:, j] = self._unwarp_mean(key, family, self.model(key, family).predict_mean(U))
             out[family] = mu
         return out
 
@@ -175,8 +176,11 @@ class SurrogateSet:
                 for j, k in enumerate(self.keys[: self.problem.n_obj]) if k in self.models]
         return np.array(errs).T if errs else np.zeros((len(X_test), 0))
 
-    def _unwarp_mean(self, key: str, mu: np.ndarray) -> np.ndarray:
-        return bilog_inverse(mu) if key in self.warped else mu
+    def _is_warped(self, key: str, family: str) -> bool:
+        return family == "gp" and key in self.warped
+
+    def _unwarp_mean(self, key: str, family: str, mu: np.ndarray) -> np.ndarray:
+        return bilog_inverse(mu) if self._is_warped(key, family) else mu
 
     def predict(self, X, constraint_sd: bool = True) -> "Prediction":
         """Predictions at X; ``constraint_sd=False`` leaves the constraints' sd at 0 instead of
@@ -188,15 +192,16 @@ class SurrogateSet:
         exact = exact_outputs(self.problem, X) if self.exact else {}
         n_obj = self.problem.n_obj
         for j, key in enumerate(self.keys):
+            family = self.choice.get(key, "gp")
             if j in exact:
                 mu[:, j] = exact[j]
             elif j < n_obj or constraint_sd:
                 m, sd[:, j] = self.model(key).predict(U)
-                mu[:, j] = self._unwarp_mean(key, m)
-                if key in self.warped:  # to first order: the slope of the inverse times the sd
+                mu[:, j] = self._unwarp_mean(key, family, m)
+                if self._is_warped(key, family):  # to first order: the slope of the inverse times the sd
                     sd[:, j] *= np.exp(np.abs(m))
             else:
-                mu[:, j] = self._unwarp_mean(key, self.model(key).predict_mean(U))
+                mu[:, j] = self._unwarp_mean(key, family, self.model(key).predict_mean(U))
         fail = self.models[FAILURE_KEY].predict_mean(U) if self.has_failure_model else None
         relative = [sd[:, j] / self.models[k].prior_sd for j, k in enumerate(self.keys[:n_obj])
                     if k in self.models and self.choice.get(k, "gp") == "gp"]

@@ -60,7 +60,9 @@ def _polished(tmp_path, name, max_error, budget):
     import sqlite3
 
     path = tmp_path / f"{name}-{max_error}.sqlite"
-    algo = SurrogateNSGA2(pop_size=20, generations=5, polish_rounds=5)
+    # OSY's constraints are linear or quadratic: a GP of g itself, not of its bilog, predicts them
+    # to within the bar after a few cycles (the bilog's GPs get there 2-3 cycles later)
+    algo = SurrogateNSGA2(pop_size=20, generations=5, polish_rounds=5, gp=GP(constraint_warp="none"))
     algo.POLISH_MAX_ERROR = max_error
     optimize(BENCHMARKS[name].make(), algo, budget=budget, seed=0, archive=path)
     db = sqlite3.connect(path)
@@ -70,7 +72,7 @@ def _polished(tmp_path, name, max_error, budget):
 
 
 def test_the_polish_waits_for_accurate_constraint_models(tmp_path):
-    """OSY's constraint models are exact within a few cycles, so the polish comes on; with the
+    """OSY's constraint models (of g, unwarped) are exact within a few cycles, so the polish comes on; with the
     bar at zero error it never does; the first surrogate cycle, with nothing scored, never
     polishes; an unconstrained problem always does."""
     shipped = _polished(tmp_path, "osy", SurrogateNSGA2.POLISH_MAX_ERROR, 54)
