@@ -5,9 +5,9 @@ A constraint is modelled, by default, as its bilog ``sign(g) log(1 + |g|)`` (Eri
 Poloczek, "Scalable constrained Bayesian optimization", AISTATS 2021; BoTorch's ``Bilog``
 outcome transform), and its predictions are mapped back. The transform keeps the sign, so the
 feasible boundary g = 0 is where it was, and it spreads the values near that boundary while
-compressing designs that violate a constraint by orders of magnitude. Standardised as they come,
-welded_beam's shear-stress constraint (median |g| 0.7, largest 1.3e4) left the boundary below the
-GPs' noise floor.
+compressing designs that violate a constraint by orders of magnitude. Standardised as it came,
+welded_beam's bending-stress constraint (median |g| 0.7, largest 1.3e4, sd 640) put the whole band
+around the boundary within the noise a GP may fit (``GP.NOISE_MAX``).
 """
 
 from __future__ import annotations
