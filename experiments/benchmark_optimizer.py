@@ -36,7 +36,7 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from optimizer_peers import PEERS, available, run_peer  # noqa: E402
 
-from surrogate_mdo.environment import environment  # noqa: E402
+from surrogate_mdo.environment import write_environment  # noqa: E402
 from surrogate_mdo.optimizer import GP, Infill, SurrogateNSGA2, TrustRegion, hypervolume, optimize  # noqa: E402
 from surrogate_mdo.optimizer.algorithms import latin_hypercube  # noqa: E402
 from surrogate_mdo.optimizer.benchmarks import BENCHMARKS, reference_front  # noqa: E402
@@ -245,7 +245,7 @@ def main(argv=None) -> int:
         done = pd.read_csv(runs_csv) if runs_csv.exists() else pd.DataFrame(columns=["problem", "method", "seed", "budget"])
         plan = [] if args.summarise_only else _plan(args, done)
         if plan:   # the environment of the latest runs (runs.csv may hold rows of earlier ones)
-            (out / "environment.json").write_text(json.dumps(environment(), indent=1) + "\n")
+            write_environment(out)
 
         def record(row):
             print(f"{row['problem']:12s} {row['method']:18s} seed {row['seed']}: HV/HV* = {row['final_hv_norm']:.3f}"

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 from pymoo.core.problem import Problem
 
-from surrogate_mdo.environment import environment
+from surrogate_mdo.environment import write_environment
 from surrogate_mdo.experiment import load_experiment
 from surrogate_mdo.optimizer import hypervolume, non_dominated, optimize
 from surrogate_mdo.launcher_problem import natural_objectives
@@ -121,7 +121,7 @@ def main() -> None:
     F_ref = natural_objectives(front[[o.name for o in problem.objectives]].to_numpy())  # payload negated again
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "environment.json").write_text(json.dumps(environment(), indent=1) + "\n")
+    write_environment(out)
     curves, rows = [], []
     for seed in args.seeds:
         archive = out / f"surrogate-seed{seed}.sqlite"

@@ -11,6 +11,7 @@ difference there is the first thing to look for when a study does not repeat.
 
 from __future__ import annotations
 
+import json
 import os
 import platform
 from importlib import metadata
@@ -46,3 +47,10 @@ def machine() -> dict:
 
 def environment() -> dict:
     return {"versions": package_versions(), "machine": machine()}
+
+
+def write_environment(folder: Path) -> Path:
+    """``folder/environment.json``: the environment of the runs written there."""
+    path = Path(folder) / "environment.json"
+    path.write_text(json.dumps(environment(), indent=1) + "\n")
+    return path

@@ -21,3 +21,9 @@ def test_machine_names_the_core_count_and_is_json():
     assert m["cpu_count"] == os.cpu_count()
     assert m["machine"]
     assert json.loads(json.dumps(environment())) == environment()
+
+
+def test_the_environment_is_written_beside_the_runs(tmp_path):
+    from surrogate_mdo.environment import write_environment
+
+    assert json.loads(write_environment(tmp_path).read_text()) == environment()
