@@ -64,18 +64,56 @@ def _run_normaliser(front_F: np.ndarray, cand_F: np.ndarray, ref_point: np.ndarr
     return lambda F: (F - lo) / span
 
 
-def credited(target: np.ndarray, mu_f: np.ndarray, sd_f: np.ndarray, front_F: np.ndarray) -> np.ndarray:
-    """The objectives a candidate is credited with: ``target``, except that a prediction beyond
-    the true front's ideal in an objective counts only as far as its pessimistic bound mu + sd
-    goes beyond it. A GP undershoots where an objective is bounded below: on DTLZ2 it predicted
-    f1 = -0.04 +- 0.06 at the front's corner (truth 0), which made designs of f3 = 1.7 look
-    non-dominated, stretched the hypervolume box to them, and took half of each late batch (their
-    distance g 0.1-0.8 from the front). A real extension, as of ZDT3's lost first patch in f1 = x1,
-    is predicted with an sd far below its reach and keeps its credit."""
+# An objective's ideal that at least FLOOR_DESIGNS designs of the true front share, to within
+# FLOOR_TOLERANCE of the front's span in it, is a floor of that objective (``floors``).
+FLOOR_DESIGNS = 2
+FLOOR_TOLERANCE = 1e-3
+
+
+def floors(front_F: np.ndarray) -> np.ndarray:
+    """Which objectives the true front presses against a floor: at least ``FLOOR_DESIGNS`` of its
+    designs share the objective's ideal, to within ``FLOOR_TOLERANCE`` of the front's span. A
+    front reaches a floor along a whole edge (DTLZ2's f1 = 0 wherever x1 = 1, with f2 and f3
+    along the arc); an end that the front has not yet reached is held by one design (ZDT1's
+    smallest f2, ZDT3's last patch)."""
+    front_F = np.asarray(front_F, float)
+    if len(front_F) == 0:
+        return np.zeros(front_F.shape[1], dtype=bool)
+    ideal, span = np.min(front_F, axis=0), np.ptp(front_F, axis=0)
+    near = front_F <= ideal + FLOOR_TOLERANCE * np.where(span > 0, span, 1.0)
+    return np.sum(near, axis=0) >= FLOOR_DESIGNS
+
+
+def credited(target: np.ndarray, mu_f: np.ndarray, sd_f: np.ndarray, front_F: np.ndarray,
+             constrained: bool = False) -> np.ndarray:
+    """The objectives a candidate is credited with: ``target``, except beyond the true front's
+    ideal. On an unconstrained problem a prediction beyond the ideal counts as the ideal in an
+    objective the front presses against a floor (``floors``), and in full in any other. On a
+    constrained problem it counts, in every objective, only as far as its pessimistic bound
+    mu + sd goes beyond the ideal.
+
+    A GP undershoots where an objective is bounded below. On DTLZ2 it predicted f1 = -0.028 +-
+    0.023 at the front's corner x1 = 1 (truth 0), and a design there looked as if it dominated a
+    slab beyond f1 = 0 that no design can reach. In seed 3's run such designs (f3 = 1.03-1.40,
+    where the front has f3 = 1) were the first pick of 6 of the last 10 batches; crediting them as
+    far as mu + sd reaches still credited this one with f1 = -0.0055.
+
+    That pessimistic rule, applied to every objective, also stopped a front from growing at an
+    end it had not yet reached. On ZDT1 seed 6 the GP predicted f2 = 0.044 +- 0.28 at x1 = 0.98
+    (truth 0.010), beyond the front's smallest f2 (0.073 at x1 = 0.87); credited only as far as
+    that smallest value, the design dominated nothing, and the run ended with its front at
+    x1 <= 0.87. ZDT3 seed 7 lost its last two patches the same way. On a constrained problem,
+    though, a front's end is often where a constraint turns active, and a prediction beyond it is
+    only as good as that constraint's model. There the rules that credit more lost the
+    3-objective C2-DTLZ2's worst seeds, while welded_beam and the launcher gained, in runs cut
+    short (docs/optimizer.md, "The credit beyond the front's ideal"); until that is settled,
+    constrained problems keep the pessimistic rule."""
     if len(front_F) == 0:
         return target
     ideal = np.min(front_F, axis=0)
-    return np.where(target < ideal, np.maximum(target, np.minimum(mu_f + sd_f, ideal)), target)
+    if constrained:
+        return np.where(target < ideal, np.maximum(target, np.minimum(mu_f + sd_f, ideal)), target)
+    return np.where(floors(front_F), np.maximum(target, ideal), target)
 
 
 def select_infill(
@@ -92,11 +130,13 @@ def select_infill(
     rng: np.random.Generator,
     union_box: bool = True,
     ref_point: np.ndarray | None = None,
+    constrained: bool = False,
 ) -> np.ndarray:
     """Unit-cube designs of the q picks. mu_f, sd_f: predicted objectives; G_cand: the surrogate
     search's constraints at the candidates (<= 0 predicted feasible); front_F: the true feasible
     non-dominated objectives; U_seen: every design already proposed (unit cube); ref_point: the
-    run's hypervolume reference point, or None.
+    run's hypervolume reference point, or None; constrained: whether the problem has constraints
+    (``credited``).
 
     The run's reference point weighs the ends of the front as the run is judged: the launcher's
     lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
@@ -121,7 +161,7 @@ def select_infill(
     violation = np.sum(np.maximum(G_cand, 0.0), axis=1)
     feasible = violation <= 0.0
     lcb = mu_f - beta * sd_f
-    target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F)
+    target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F, constrained)
     scored = target[feasible] if feasible.any() else target
     # the hypervolume gain at the run's own point ranks the picks once the whole front lies
     # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty

@@ -169,6 +169,8 @@ class Infill:
                   with "union" 0.995)
 
     explore_picks  of each batch whose trust radius is at its floor (``TrustRegion.RADIUS_MIN``),
+                  or on an unconstrained problem at its cap (``TrustRegion.radius_max``; ZDT3's
+                  worst seed 0.817 -> 0.997 together with ``infill.credited``'s floor rule),
                   this many (at most q - 1, before the unconstrained picks) come from a search of
                   the whole box, without the trust region and its limit on the GPs' sd, on the
                   lower confidence bound mu - ``EXPLORE_BETA`` sd of the objectives, chosen by
@@ -180,7 +182,7 @@ class Infill:
                   and 4.5, while the true front lies at x1 = 0, 0.41-0.45 of the box away, and
                   the radius sat at its floor of 0.05. With the pick, Kursawe's median over 10
                   seeds rose from 0.661 to 0.854 (worst 0.000 to 0.617), welded_beam's from 0.892
-                  to 0.905; six protocol problems never make one; the launcher makes one or two
+                  to 0.905; six protocol problems never make one at the floor; the launcher makes one or two
                   in half its seeds (docs/optimizer.md, "The exploring pick")
 
     A duplicate rule keeps every pick at least ``MIN_DISTANCE`` x sqrt(d) (unit cube) from

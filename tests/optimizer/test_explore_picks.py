@@ -22,10 +22,10 @@ def _seen(problem) -> Evaluated:
                      cycle=np.r_[np.zeros(n_lhs, int), np.ones(len(front), int)])
 
 
-def _algorithm(explore_picks, radius=0.05, unconstrained_picks=0):
+def _algorithm(explore_picks, radius=0.05, unconstrained_picks=0, radius_max=None):
     return SurrogateNSGA2(infill=Infill(explore_picks=explore_picks, unconstrained_picks=unconstrained_picks),
                           pop_size=40, generations=20, gp=GP(restarts=0), batch_size=6,
-                          trust_region=TrustRegion(radius=radius, radius_max=radius))
+                          trust_region=TrustRegion(radius=radius, radius_max=radius if radius_max is None else radius_max))
 
 
 def _distance_from_front(problem, X, seen):
@@ -50,11 +50,12 @@ def test_the_exploring_pick_leaves_the_trust_region():
 
 
 @pytest.mark.parametrize("radius, explore_picks, expected",
-                         [(0.05, 1, 1), (0.05, 0, 0), (0.1, 1, 0), (1.0, 1, 0), (None, 1, 0), (0.05, 3, 3)])
-def test_the_plan_has_an_exploring_search_only_while_the_trust_region_is_at_its_floor(
+                         [(0.05, 1, 1), (0.05, 0, 0), (0.1, 1, 0), (0.5, 1, 0), (1.0, 1, 1), (1.0, 0, 0), (None, 1, 0),
+                          (0.05, 3, 3)])
+def test_the_plan_has_an_exploring_search_while_the_trust_region_is_at_its_floor_or_cap(
         radius, explore_picks, expected):
     p = TradeOff()
-    alg = _algorithm(explore_picks, radius or 0.05)
+    alg = _algorithm(explore_picks, radius or 0.05, radius_max=1.0)
     alg.start(p, 0)
     plans = alg._plan(_seen(p), 6, radius, 0)
     assert sum(plan.n_picks for plan in plans) == 6
@@ -65,6 +66,15 @@ def test_the_plan_has_an_exploring_search_only_while_the_trust_region_is_at_its_
     for plan in plans:
         if plan.role != "explore":
             assert plan.radius == radius and plan.beta == 0.0 and plan.max_relative_sd == TrustRegion.MAX_RELATIVE_SD
+
+
+def test_on_a_constrained_problem_the_exploring_search_waits_for_the_floor_only():
+    p = TradeOff(limit=0.9)
+    for radius, expected in ((0.05, 1), (1.0, 0)):
+        alg = _algorithm(1, radius, radius_max=1.0)
+        alg.start(p, 0)
+        plans = alg._plan(_seen(p), 6, radius, 0)
+        assert sum(plan.n_picks for plan in plans if plan.role == "explore") == expected
 
 
 def test_the_unconstrained_picks_stay_last_in_the_batch():

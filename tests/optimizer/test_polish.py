@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from surrogate_mdo.optimizer.infill import credited
+from surrogate_mdo.optimizer.infill import FLOOR_TOLERANCE, credited, floors
 from surrogate_mdo.optimizer.polish import polish
 
 
@@ -47,14 +47,30 @@ def test_polish_with_no_rounds_changes_nothing():
     assert np.array_equal(polish(_zdt_like, U, 0.05, 1e-5, 0), U)
 
 
-def test_a_prediction_beyond_the_ideal_counts_only_as_far_as_its_pessimistic_bound():
-    front = np.array([[0.0, 1.0], [0.5, 0.3], [1.0, 0.0]])
-    mu = np.array([[-0.04, 1.7],      # DTLZ2's phantom: undershoot within its sd
-                   [-0.30, 0.9],      # a real extension, known to 0.01
-                   [0.40, 0.35]])     # inside the front's range: untouched
-    sd = np.array([[0.06, 0.03], [0.01, 0.01], [0.2, 0.2]])
-    c = credited(mu, mu, sd, front)
-    assert c[0, 0] == 0.0 and c[0, 1] == 1.7
-    assert np.isclose(c[1, 0], -0.29) and c[1, 1] == 0.9
-    assert np.array_equal(c[2], mu[2])
-    assert np.array_equal(credited(mu, mu, sd, np.zeros((0, 2))), mu)
+def test_the_credit_beyond_the_front_ideal():
+    # f1 has a floor (two front designs share f1 = 0, as along DTLZ2's edge); f2 has none
+    front = np.array([[0.0, 1.0], [0.0 + 1e-6, 1.2], [0.5, 0.3], [1.0, 0.1]])
+    mu = np.array([[-0.04, 1.7],      # DTLZ2's phantom beyond the floor
+                   [0.40, 0.35],      # inside the front's range: untouched
+                   [1.05, -0.05]])    # an end the front has not reached (ZDT1's f2)
+    sd = np.array([[0.03, 0.03], [0.2, 0.2], [0.3, 0.1]])
+    free = credited(mu, mu, sd, front, constrained=False)
+    assert free[0, 0] == 0.0 and free[0, 1] == 1.7, "beyond a floor: the floor, whatever the sd"
+    assert np.array_equal(free[1:], mu[1:]), "inside the range, and an unreached end in full"
+    bound = credited(mu, mu, sd, front, constrained=True)
+    assert np.isclose(bound[0, 0], -0.01) and bound[0, 1] == 1.7, "constrained: as far as mu + sd"
+    assert np.array_equal(bound[1], mu[1])
+    assert np.isclose(bound[2, 1], 0.05) and bound[2, 0] == 1.05
+    for constrained in (False, True):
+        assert np.array_equal(credited(mu, mu, sd, np.zeros((0, 2)), constrained), mu)
+
+
+def test_a_floor_is_an_ideal_that_two_front_designs_share():
+    span = 1.0
+    tol = FLOOR_TOLERANCE * span
+    front = np.array([[0.0, 1.0], [0.5 * tol, 0.5], [1.0, 0.0]])
+    assert floors(front).tolist() == [True, False]
+    front[1, 0] = 2.0 * tol                     # no longer within the tolerance of the ideal
+    assert floors(front).tolist() == [False, False]
+    assert floors(np.array([[0.3, 0.3]])).tolist() == [False, False]
+    assert floors(np.zeros((0, 3))).tolist() == [False] * 3
