@@ -25,7 +25,7 @@ def _seen(problem) -> Evaluated:
 def _algorithm(explore_picks, radius=0.05, unconstrained_picks=0, radius_max=None):
     return SurrogateNSGA2(infill=Infill(explore_picks=explore_picks, unconstrained_picks=unconstrained_picks),
                           pop_size=40, generations=20, gp=GP(restarts=0), batch_size=6,
-                          trust_region=TrustRegion(radius=radius, radius_max=radius if radius_max is None else radius_max))
+                          trust_region=TrustRegion(radius=radius, radius_max=radius_max or radius))
 
 
 def _distance_from_front(problem, X, seen):
