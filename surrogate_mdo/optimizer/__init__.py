@@ -19,8 +19,8 @@ inside a trust region around the true non-dominated designs, its candidates then
 the predicted front by a compass search (``polish``), and q = ``batch_size`` infill points chosen
 by greedy hypervolume improvement of the predicted mean, in a box that spans the non-dominated
 set of the true front and the predicted candidates, a prediction beyond the front's ideal
-credited as that ideal where the front presses against a floor and in full elsewhere (on a
-constrained problem: as far as its mean + sd reaches; ``infill.credited``), with a duplicate-distance
+credited as that ideal where the front presses against a floor and in full elsewhere
+(``infill.credited``), with a duplicate-distance
 rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius doubles for
 each recent batch the GPs predicted accurately and halves for each they did not, up to the whole
 box (``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers
@@ -28,9 +28,8 @@ rather than trusted from the GPs' own standard deviations. On a constrained prob
 each batch (``Infill.unconstrained_picks``) come from a second search that ignores the constraints;
 they are chosen by the ``spread`` rule (``Infill.unconstrained_criterion``) against the front of all
 successful designs, so that a region the constraint GPs wrongly predict infeasible still gets
-evaluated. While the trust region has collapsed to its floor (on an unconstrained problem, also
-while it spans the whole box), one pick of each batch
-(``Infill.explore_picks``) comes from a search of the whole box on the lower confidence bound,
+evaluated. While the trust region has collapsed to its floor or spans the whole box, one pick
+of each batch (``Infill.explore_picks``) comes from a search of the whole box on the lower confidence bound,
 so that a run can leave the basin of the front it found first; it stops once three batches of
 such picks have added nothing to the front (``infill.explore_due``). Each cycle also records
 how well the models predicted the batch just evaluated (Kendall's tau, error over the output's

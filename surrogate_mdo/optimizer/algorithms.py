@@ -201,8 +201,7 @@ class SurrogateNSGA2:
             chosen = select_infill(plan.criterion, s.to_unit(X_cand), pred.mu[:, : p.n_obj], pred.sd[:, : p.n_obj],
                                    G_cand, plan.front_F, U_seen, plan.n_picks, plan.beta, Infill.MIN_DISTANCE, rng,
                                    union_box=self.infill.hv_box != "front",
-                                   ref_point=self.ref_point if self.infill.hv_box == "run" else None,
-                                   constrained=bool(p.n_ieq_constr))
+                                   ref_point=self.ref_point if self.infill.hv_box == "run" else None)
             if len(chosen) < plan.n_picks:
                 U_seen = np.vstack([U_seen, chosen])
                 chosen = np.vstack([chosen, self._fill(s, plan.elite, plan.n_constr, plan.radius, U_seen,
@@ -222,8 +221,7 @@ class SurrogateNSGA2:
         """The searches of this cycle, in the order their picks fill the batch: the
         feasibility-first search in the trust region; ``Infill.explore_picks`` from a search of
         the whole box on the lower confidence bound, while the trust region sits at its floor
-        (``TrustRegion.RADIUS_MIN``), or on an unconstrained problem also at its cap
-        (``radius_max``), and they earn their place (``infill.explore_due``); the ``n_free`` picks
+        (``TrustRegion.RADIUS_MIN``) or at its cap (``radius_max``) and they earn their place (``infill.explore_due``); the ``n_free`` picks
         that ignore the constraints last (``infill.free_picks`` judges them by the end of the
         batch).
 
@@ -232,11 +230,10 @@ class SurrogateNSGA2:
         front was never evaluated: a GP fitted on its final archive predicts f2 = -0.35 +- 0.25 at
         x1 = 0.86 (truth -0.75), above the front's smallest f2 (-0.46), while the bound mu - sd
         lies below it. Such a pick gains only with ``infill.credited``'s full credit beyond the
-        front's ideal, which is why the two go together on unconstrained problems only."""
+        front's ideal."""
         p, infill = self.problem, self.infill
         n_explore = 0
-        at_cap = not p.n_ieq_constr and radius is not None and radius >= self.trust_region.radius_max
-        if radius is not None and (radius <= TrustRegion.RADIUS_MIN or at_cap):
+        if radius is not None and (radius <= TrustRegion.RADIUS_MIN or radius >= self.trust_region.radius_max):
             n_explore = explore_due(min(infill.explore_picks, q - n_free - 1), list(explore_history), seen)
         elite, feasible, front_F = self._elite(seen), seen.feasible.any(), seen.front_F()
         plans = [SearchPlan("trust", elite, feasible, p.n_ieq_constr, front_F, q - n_free - n_explore, infill.criterion,

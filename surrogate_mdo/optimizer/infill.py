@@ -84,36 +84,25 @@ def floors(front_F: np.ndarray) -> np.ndarray:
     return np.sum(near, axis=0) >= FLOOR_DESIGNS
 
 
-def credited(target: np.ndarray, mu_f: np.ndarray, sd_f: np.ndarray, front_F: np.ndarray,
-             constrained: bool = False) -> np.ndarray:
-    """The objectives a candidate is credited with: ``target``, except beyond the true front's
-    ideal. On an unconstrained problem a prediction beyond the ideal counts as the ideal in an
-    objective the front presses against a floor (``floors``), and in full in any other. On a
-    constrained problem it counts, in every objective, only as far as its pessimistic bound
-    mu + sd goes beyond the ideal.
+def credited(target: np.ndarray, front_F: np.ndarray) -> np.ndarray:
+    """The objectives a candidate is credited with: ``target``, except that a prediction beyond
+    the true front's ideal counts as that ideal in an objective the front presses against a floor
+    (``floors``), and in full in any other.
 
     A GP undershoots where an objective is bounded below. On DTLZ2 it predicted f1 = -0.028 +-
     0.023 at the front's corner x1 = 1 (truth 0), and a design there looked as if it dominated a
     slab beyond f1 = 0 that no design can reach. In seed 3's run such designs (f3 = 1.03-1.40,
     where the front has f3 = 1) were the first pick of 6 of the last 10 batches; crediting them as
-    far as mu + sd reaches still credited this one with f1 = -0.0055.
+    far as mu + sd reaches, the rule before, still credited this one with f1 = -0.0055.
 
-    That pessimistic rule, applied to every objective, also stopped a front from growing at an
-    end it had not yet reached. On ZDT1 seed 6 the GP predicted f2 = 0.044 +- 0.28 at x1 = 0.98
-    (truth 0.010), beyond the front's smallest f2 (0.073 at x1 = 0.87); credited only as far as
-    that smallest value, the design dominated nothing, and the run ended with its front at
-    x1 <= 0.87. ZDT3 seed 7 lost its last two patches the same way. On a constrained problem,
-    though, a front's end is often where a constraint turns active, and a prediction beyond it is
-    only as good as that constraint's model. There the rules that credit more lost the
-    3-objective C2-DTLZ2's worst seeds, while welded_beam and the launcher gained, in runs cut
-    short (docs/optimizer.md, "The credit beyond the front's ideal"); until that is settled,
-    constrained problems keep the pessimistic rule."""
+    That rule, applied to every objective, also stopped a front from growing at an end it had not
+    yet reached. On ZDT1 seed 6 the GP predicted f2 = 0.044 +- 0.28 at x1 = 0.98 (truth 0.010),
+    beyond the front's smallest f2 (0.073 at x1 = 0.87); credited only as far as that smallest
+    value, the design dominated nothing, and the run ended with its front at x1 <= 0.87. ZDT3
+    seed 7 lost its last two patches the same way."""
     if len(front_F) == 0:
         return target
-    ideal = np.min(front_F, axis=0)
-    if constrained:
-        return np.where(target < ideal, np.maximum(target, np.minimum(mu_f + sd_f, ideal)), target)
-    return np.where(floors(front_F), np.maximum(target, ideal), target)
+    return np.where(floors(front_F), np.maximum(target, np.min(front_F, axis=0)), target)
 
 
 def select_infill(
@@ -130,13 +119,11 @@ def select_infill(
     rng: np.random.Generator,
     union_box: bool = True,
     ref_point: np.ndarray | None = None,
-    constrained: bool = False,
 ) -> np.ndarray:
     """Unit-cube designs of the q picks. mu_f, sd_f: predicted objectives; G_cand: the surrogate
     search's constraints at the candidates (<= 0 predicted feasible); front_F: the true feasible
     non-dominated objectives; U_seen: every design already proposed (unit cube); ref_point: the
-    run's hypervolume reference point, or None; constrained: whether the problem has constraints
-    (``credited``).
+    run's hypervolume reference point, or None.
 
     The run's reference point weighs the ends of the front as the run is judged: the launcher's
     lies at twice the baseline's cost and 30 x the front's touchdown speed, so the front's
@@ -161,7 +148,7 @@ def select_infill(
     violation = np.sum(np.maximum(G_cand, 0.0), axis=1)
     feasible = violation <= 0.0
     lcb = mu_f - beta * sd_f
-    target = credited(lcb if criterion == "hvi_lcb" else mu_f, mu_f, sd_f, front_F, constrained)
+    target = credited(lcb if criterion == "hvi_lcb" else mu_f, front_F)
     scored = target[feasible] if feasible.any() else target
     # the hypervolume gain at the run's own point ranks the picks once the whole front lies
     # inside it, the gain in the box before; a candidate that gains nothing goes by uncertainty

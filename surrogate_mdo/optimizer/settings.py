@@ -169,7 +169,7 @@ class Infill:
                   with "union" 0.995)
 
     explore_picks  of each batch whose trust radius is at its floor (``TrustRegion.RADIUS_MIN``),
-                  or on an unconstrained problem at its cap (``TrustRegion.radius_max``; ZDT3's
+                  or at its cap (``TrustRegion.radius_max``; ZDT3's
                   worst seed 0.817 -> 0.997 together with ``infill.credited``'s floor rule),
                   this many (at most q - 1, before the unconstrained picks) come from a search of
                   the whole box, without the trust region and its limit on the GPs' sd, on the

@@ -68,9 +68,9 @@ def test_the_plan_has_an_exploring_search_while_the_trust_region_is_at_its_floor
             assert plan.radius == radius and plan.beta == 0.0 and plan.max_relative_sd == TrustRegion.MAX_RELATIVE_SD
 
 
-def test_on_a_constrained_problem_the_exploring_search_waits_for_the_floor_only():
+def test_on_a_constrained_problem_too_the_exploring_search_comes_at_the_floor_and_the_cap():
     p = TradeOff(limit=0.9)
-    for radius, expected in ((0.05, 1), (1.0, 0)):
+    for radius, expected in ((0.05, 1), (0.5, 0), (1.0, 1)):
         alg = _algorithm(1, radius, radius_max=1.0)
         alg.start(p, 0)
         plans = alg._plan(_seen(p), 6, radius, 0)

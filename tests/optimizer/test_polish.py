@@ -53,16 +53,10 @@ def test_the_credit_beyond_the_front_ideal():
     mu = np.array([[-0.04, 1.7],      # DTLZ2's phantom beyond the floor
                    [0.40, 0.35],      # inside the front's range: untouched
                    [1.05, -0.05]])    # an end the front has not reached (ZDT1's f2)
-    sd = np.array([[0.03, 0.03], [0.2, 0.2], [0.3, 0.1]])
-    free = credited(mu, mu, sd, front, constrained=False)
-    assert free[0, 0] == 0.0 and free[0, 1] == 1.7, "beyond a floor: the floor, whatever the sd"
-    assert np.array_equal(free[1:], mu[1:]), "inside the range, and an unreached end in full"
-    bound = credited(mu, mu, sd, front, constrained=True)
-    assert np.isclose(bound[0, 0], -0.01) and bound[0, 1] == 1.7, "constrained: as far as mu + sd"
-    assert np.array_equal(bound[1], mu[1])
-    assert np.isclose(bound[2, 1], 0.05) and bound[2, 0] == 1.05
-    for constrained in (False, True):
-        assert np.array_equal(credited(mu, mu, sd, np.zeros((0, 2)), constrained), mu)
+    c = credited(mu, front)
+    assert c[0, 0] == 0.0 and c[0, 1] == 1.7, "beyond a floor: the floor"
+    assert np.array_equal(c[1:], mu[1:]), "inside the range, and an unreached end in full"
+    assert np.array_equal(credited(mu, np.zeros((0, 2))), mu)
 
 
 def test_a_floor_is_an_ideal_that_two_front_designs_share():
