@@ -8,33 +8,32 @@ This package knows nothing of rockets: it optimizes any pymoo ``Problem`` with o
                    archive="results/run/archive.sqlite", executor="process")
     res.pareto_F, res.history
 
-Algorithm (``SurrogateNSGA2``): an optimised Latin hypercube of n0 = 2(d+1) true evaluations;
-then per cycle one GP per objective and constraint (``surrogate``), whose kernel is the sum of
-two anisotropic Matérns so that what a GP learns about some inputs carries over to regions of
-the others it has not seen (``GP.kernel``), each using its most likely hyperparameters unless
-another optimum predicts the training outputs left out one at a time clearly better
-(``GP.select``), all fitted side by side with BLAS pinned to one
-thread (the same archive on any machine); NSGA-II on their predictions (``search``, on arrays)
-inside a trust region around the true non-dominated designs, its candidates then polished onto
-the predicted front by a compass search (``polish``), and q = ``batch_size`` infill points chosen
-by greedy hypervolume improvement of the predicted mean, in a box that spans the non-dominated
-set of the true front and the predicted candidates, a prediction beyond the front's ideal
-credited as that ideal where the front presses against a floor and in full elsewhere
-(``infill.credited``), with a duplicate-distance
-rule (``infill``), until ``budget`` true evaluations are spent. The trust region's radius doubles for
-each recent batch the GPs predicted accurately and halves for each they did not, up to the whole
-box (``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers
-rather than trusted from the GPs' own standard deviations. On a constrained problem 5 picks of
-each batch (``Infill.unconstrained_picks``) come from a second search that ignores the constraints;
-they are chosen by the ``spread`` rule (``Infill.unconstrained_criterion``) against the front of all
+Algorithm (``SurrogateNSGA2``): an optimised Latin hypercube of n0 = 2(d+1) true evaluations; then
+per cycle one GP per objective and constraint (``surrogate``), whose kernel is the sum of two
+anisotropic Matérns so that what a GP learns about some inputs carries over to regions of the
+others it has not seen (``GP.kernel``), each using its most likely hyperparameters unless another
+optimum predicts the training outputs left out one at a time clearly better (``GP.select``), all
+fitted side by side with BLAS pinned to one thread (the same archive on any machine); NSGA-II on
+their predictions (``search``, on arrays) inside a trust region around the true non-dominated
+designs, its candidates then polished onto the predicted front by a compass search (``polish``),
+and q = ``batch_size`` infill points chosen by greedy hypervolume improvement of the predicted
+mean, in a box that spans the non-dominated set of the true front and the predicted candidates, a
+prediction beyond the front's ideal credited as that ideal where the front presses against a floor
+and in full elsewhere (``infill.credited``), with a duplicate-distance rule (``infill``), until
+``budget`` true evaluations are spent. The trust region's radius doubles for each recent batch the
+GPs predicted accurately and halves for each they did not, up to the whole box
+(``SurrogateNSGA2._radius``): model uncertainty is measured on the true model's answers rather than
+trusted from the GPs' own standard deviations. On a constrained problem 5 picks of each batch
+(``Infill.unconstrained_picks``) come from a second search that ignores the constraints; they are
+chosen by the ``spread`` rule (``Infill.unconstrained_criterion``) against the front of all
 successful designs, so that a region the constraint GPs wrongly predict infeasible still gets
-evaluated. While the trust region has collapsed to its floor or spans the whole box, one pick
-of each batch (``Infill.explore_picks``) comes from a search of the whole box on the lower confidence bound,
-so that a run can leave the basin of the front it found first; it stops once three batches of
-such picks have added nothing to the front (``infill.explore_due``). Each cycle also records
-how well the models predicted the batch just evaluated (Kendall's tau, error over the output's
-sd; ``model_choice``), and can choose per output between the GP and an RBF with a polynomial
-tail by that score (``GP.models``).
+evaluated. While the trust region has collapsed to its floor or spans the whole box, one pick of
+each batch (``Infill.explore_picks``) comes from a search of the whole box on the lower confidence
+bound, so that a run can leave the basin of the front it found first; it stops once three batches
+of such picks have added nothing to the front (``infill.explore_due``). Each cycle also records how
+well the models predicted the batch just evaluated (Kendall's tau, error over the output's sd;
+``model_choice``), and can choose per output between the GP and an RBF with a polynomial tail by
+that score (``GP.models``).
 Settings come in three groups, ``GP``, ``TrustRegion`` and ``Infill`` (``settings``).
 Baselines on the same evaluation and archive path (``baselines``): ``NSGA2Baseline`` (plain
 NSGA-II on the true model) and ``LHSBaseline`` (one Latin hypercube of the whole budget).

@@ -221,9 +221,9 @@ class SurrogateNSGA2:
         """The searches of this cycle, in the order their picks fill the batch: the
         feasibility-first search in the trust region; ``Infill.explore_picks`` from a search of
         the whole box on the lower confidence bound, while the trust region sits at its floor
-        (``TrustRegion.RADIUS_MIN``) or at its cap (``radius_max``) and they earn their place (``infill.explore_due``); the ``n_free`` picks
-        that ignore the constraints last (``infill.free_picks`` judges them by the end of the
-        batch).
+        (``TrustRegion.RADIUS_MIN``) or at its cap (``radius_max``) and they earn their place
+        (``infill.explore_due``); the ``n_free`` picks that ignore the constraints last
+        (``infill.free_picks`` judges them by the end of the batch).
 
         At the cap the radius no longer bounds the search, and the mean alone cannot show a
         region the GPs underrate. ZDT3 seed 2's radius sat at the cap, and the last patch of its
@@ -233,7 +233,8 @@ class SurrogateNSGA2:
         front's ideal."""
         p, infill = self.problem, self.infill
         n_explore = 0
-        if radius is not None and (radius <= TrustRegion.RADIUS_MIN or radius >= self.trust_region.radius_max):
+        pinned = radius is not None and not TrustRegion.RADIUS_MIN < radius < self.trust_region.radius_max
+        if pinned:
             n_explore = explore_due(min(infill.explore_picks, q - n_free - 1), list(explore_history), seen)
         elite, feasible, front_F = self._elite(seen), seen.feasible.any(), seen.front_F()
         plans = [SearchPlan("trust", elite, feasible, p.n_ieq_constr, front_F, q - n_free - n_explore, infill.criterion,

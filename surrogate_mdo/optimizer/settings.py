@@ -168,22 +168,22 @@ class Infill:
                   its first patch for good (seeds 1 and 2 at 0.817 of HV* after 100 evaluations;
                   with "union" 0.995)
 
-    explore_picks  of each batch whose trust radius is at its floor (``TrustRegion.RADIUS_MIN``),
-                  or at its cap (``TrustRegion.radius_max``; ZDT3's
-                  worst seed 0.817 -> 0.997 together with ``infill.credited``'s floor rule),
-                  this many (at most q - 1, before the unconstrained picks) come from a search of
-                  the whole box, without the trust region and its limit on the GPs' sd, on the
-                  lower confidence bound mu - ``EXPLORE_BETA`` sd of the objectives, chosen by
-                  ``criterion`` as the other picks are; none while nothing is feasible, and none
-                  for the rest of the run once ``EXPLORE_WINDOW`` batches of them in a row added
-                  nothing to the feasible front (``infill.explore_due``). A trust region around
-                  the front found first cannot leave that front's basin: on Kursawe, seeds 5 and
-                  9 ended at 0.042 and 0.000 of HV* with every non-dominated design at x1 = -4.1
-                  and 4.5, while the true front lies at x1 = 0, 0.41-0.45 of the box away, and
-                  the radius sat at its floor of 0.05. With the pick, Kursawe's median over 10
-                  seeds rose from 0.661 to 0.854 (worst 0.000 to 0.617), welded_beam's from 0.892
-                  to 0.905; six protocol problems never make one at the floor; the launcher makes one or two
-                  in half its seeds (docs/optimizer.md, "The exploring pick")
+    explore_picks  of each batch whose trust radius is at its floor (``TrustRegion.RADIUS_MIN``) or
+                  at its cap (``TrustRegion.radius_max``; ZDT3's worst seed 0.817 -> 0.997, together
+                  with ``infill.credited``'s floor rule), this many (at most q - 1, before the
+                  unconstrained picks) come from a search of the whole box, without the trust region
+                  and its limit on the GPs' sd, on the lower confidence bound mu - ``EXPLORE_BETA``
+                  sd of the objectives, chosen by ``criterion`` as the other picks are; none while
+                  nothing is feasible, and none for the rest of the run once ``EXPLORE_WINDOW``
+                  batches of them in a row added nothing to the feasible front
+                  (``infill.explore_due``). A trust region around the front found first cannot leave
+                  that front's basin: on Kursawe, seeds 5 and 9 ended at 0.042 and 0.000 of HV* with
+                  every non-dominated design at x1 = -4.1 and 4.5, while the true front lies at x1 =
+                  0, 0.41-0.45 of the box away, and the radius sat at its floor of 0.05. With the
+                  pick, Kursawe's median over 10 seeds rose from 0.661 to 0.854 (worst 0.000 to
+                  0.617), welded_beam's from 0.892 to 0.905; six protocol problems never make one at
+                  the floor; the launcher makes one or two in half its seeds (docs/optimizer.md,
+                  "The exploring pick")
 
     A duplicate rule keeps every pick at least ``MIN_DISTANCE`` x sqrt(d) (unit cube) from
     everything evaluated; a batch whose candidates run out is completed by the space-filling rule
