@@ -12,10 +12,12 @@ extrapolates a bowl-shaped output as a bowl.
 Hyperparameters are fitted by L-BFGS-B on the log marginal likelihood from the previous
 optimum (warm start) and from ``restarts`` random starts drawn from the cycle's generator.
 Among the optima the GP uses the most likely; with ``select="leave_one_out"`` another one when it
-predicts each training output from the others clearly better, and a warm optimum with a length
-scale at its lower bound gets the kernel's default start as one more candidate. The likelihood
-alone (``"likelihood"``) kept a warm-started optimum with spiky length scales that predicted
-missed orbits as met, cycle after cycle, in a launcher run (docs/optimizer.md).
+predicts each training output from the others clearly better. A spiky optimum, one with a length
+scale at its lower bound, fits single points: as the most likely it yields to any optimum that
+predicts them 1.5x better, and from the warm start it gets the kernel's default start as one more
+candidate. The likelihood alone (``"likelihood"``) kept a warm-started optimum with spiky length
+scales that predicted missed orbits as met, cycle after cycle, in a launcher run
+(docs/optimizer.md).
 Above ``max_fit_points`` training points they are fitted on a random subset of that size and
 the GP is then conditioned on all points: the likelihood gradient dominates the cycle, while a
 few hundred points already pin down the hyperparameters.
@@ -43,6 +45,10 @@ GP_SELECTIONS = ("likelihood", "leave_one_out")
 # cycle 9) erred 0.064 against the default start's 0.032.
 LOO_MARGIN = 1.5
 LOO_FLOOR = 0.01
+# ... except for a most likely optimum with a length scale at its lower bound, which the margin
+# alone overrules: on ZDT1 such optima, 3-56 nats more likely than the warm start's, predicted
+# whole batches off the front (g - 1 up to 0.13) and erred on the left-out outputs 2-7x more
+# than another optimum, yet by only 1-2e-3 squared output sds.
 
 # L-BFGS-B stops once an iteration improves the negative log likelihood by less than this
 # fraction of it (SciPy's default, 2.2e-9, ran most searches to the iteration cap). On nine
@@ -192,7 +198,9 @@ class OutputGP:
         if self.settings.select == "leave_one_out" and len(optima) > 1:
             errors = [leave_one_out_error(kernel.clone_with_theta(theta), X, z) for theta, _ in optima]
             predicts_best = int(np.argmin(errors))
-            if errors[best] > LOO_MARGIN * errors[predicts_best] and errors[best] - errors[predicts_best] > LOO_FLOOR:
+            spiky = _has_length_scale_at_lower_bound(kernel, optima[best][0])
+            if errors[best] > LOO_MARGIN * errors[predicts_best] and (
+                    spiky or errors[best] - errors[predicts_best] > LOO_FLOOR):
                 best = predicts_best
         self.gp = _conditioned_gp(kernel.clone_with_theta(optima[best][0]), X, z)
         self._posterior = _Posterior(self.gp, self.settings.kernel)

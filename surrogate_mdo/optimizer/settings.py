@@ -46,8 +46,9 @@ class GP:
     select        which of the likelihood optima (warm start, restarts) each GP uses.
                   "leave_one_out" (default): the most likely, unless another predicts the training
                   outputs left out one at a time clearly better (``gp.LOO_MARGIN``,
-                  ``gp.LOO_FLOOR``); a warm optimum with a length scale at its lower bound gets the
-                  kernel's default start as one more candidate. "likelihood": the most likely. On a
+                  ``gp.LOO_FLOOR``; the margin alone when the most likely has a length scale at
+                  its lower bound); a warm optimum with such a length scale gets the kernel's
+                  default start as one more candidate. "likelihood": the most likely. On a
                   launcher run (seed 3) the likelihood kept a spiky warm-started optimum of the
                   perigee that predicted missed orbits as met, cycle after cycle (docs/optimizer.md,
                   "Which optimum a GP uses"). Over launcher seeds 1-10 the median rose from 0.643 to

@@ -69,6 +69,24 @@ def test_the_choice_among_optima_follows_the_selection(monkeypatch, select, expe
     assert np.allclose(theta, (spiky, smooth)[expected])
 
 
+@pytest.mark.parametrize("likely_length_scale, ratio, expected", [(0.3, 2.0, 0), (0.01, 2.0, 1), (0.01, 1.2, 0)])
+def test_a_spiky_most_likely_optimum_yields_to_the_margin_alone(monkeypatch, likely_length_scale, ratio, expected):
+    """Another optimum predicts the left-out outputs ``ratio`` times better than the most likely,
+    by less than LOO_FLOOR. A smooth most likely optimum is kept; one with a length scale at the
+    lower bound (0.01) yields once the ratio passes LOO_MARGIN (1.5)."""
+    import surrogate_mdo.optimizer.gp as gp_module
+
+    X, y, rng = _smooth_data()
+    likely = np.log([1.0, likely_length_scale, 0.5, 0.5, 1e-6])
+    other = np.log([1.0, 0.5, 0.5, 2.0, 1e-6])
+    monkeypatch.setattr(OutputGP, "_lbfgs", lambda self, theta0, bounds: (
+        (likely, -100.0) if np.allclose(theta0, likely) else (other, 0.0)))
+    monkeypatch.setattr(gp_module, "leave_one_out_error",
+                        lambda kernel, X, z: ratio * 1e-3 if np.allclose(kernel.theta, likely) else 1e-3)
+    theta = OutputGP(3, GPSettings(restarts=1, select="leave_one_out")).fit(X, y, rng, warm_theta=likely)
+    assert np.allclose(theta, (likely, other)[expected])
+
+
 @pytest.mark.parametrize("warm_length_scale, fits", [(0.5, 1), (0.01, 2)])
 def test_the_default_start_runs_only_after_a_spiky_warm_optimum(monkeypatch, warm_length_scale, fits):
     """Without restarts the warm start is the only fit, unless its optimum has a length scale at
