@@ -121,7 +121,7 @@ def summarise(runs: pd.DataFrame, out: Path) -> pd.DataFrame:
                                     ("at 100", TARGET_AT_100, r.median_at_100)):
                 if r.problem in t:
                     targets.append(f"{label} >= {t[r.problem]:.3f} {'ok' if value >= t[r.problem] else 'MISSED'}")
-        lines.append(f"| {r.problem} | {r.method} | {r.n_seeds} | {r.median:.3f} [{r.min:.3f}-{r.max:.3f}] | "
+        lines.append(f"| {r.problem} | {r.method} | {r.n_seeds} | {r.median:.4f} [{r.min:.4f}-{r.max:.4f}] | "
                      f"{r.median_at_50:.3f} | {r.median_at_100:.3f} | {r.median_wall_time_s:.1f} | "
                      f"{'; '.join(targets)} |")
     (out / "table.md").write_text("\n".join(lines) + "\n")
