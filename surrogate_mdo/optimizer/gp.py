@@ -48,7 +48,7 @@ LOO_FLOOR = 0.01
 # ... except for a most likely optimum with a length scale at its lower bound, which the margin
 # alone overrules: on ZDT1 such optima, 3-56 nats more likely than the warm start's, predicted
 # whole batches off the front (g - 1 up to 0.13) and erred on the left-out outputs 2-7x more
-# than another optimum, yet by only 1-2e-3 squared output sds.
+# than another optimum, yet by only 0.9-2e-3 squared output sds.
 
 # L-BFGS-B stops once an iteration improves the negative log likelihood by less than this
 # fraction of it (SciPy's default, 2.2e-9, ran most searches to the iteration cap). On nine

@@ -46,15 +46,17 @@ class GP:
     select        which of the likelihood optima (warm start, restarts) each GP uses.
                   "leave_one_out" (default): the most likely, unless another predicts the training
                   outputs left out one at a time clearly better (``gp.LOO_MARGIN``,
-                  ``gp.LOO_FLOOR``; the margin alone when the most likely has a length scale at
-                  its lower bound); a warm optimum with such a length scale gets the kernel's
-                  default start as one more candidate. "likelihood": the most likely. On a
-                  launcher run (seed 3) the likelihood kept a spiky warm-started optimum of the
-                  perigee that predicted missed orbits as met, cycle after cycle (docs/optimizer.md,
-                  "Which optimum a GP uses"). Over launcher seeds 1-10 the median rose from 0.643 to
-                  0.696 of the reference front's HV and the worst seed from 0.0 (no feasible design
-                  in 300 evaluations) to 0.415; the protocol's medians moved by 0.0002-0.057 both
-                  ways (OSY and bnh unchanged)
+                  ``gp.LOO_FLOOR``; the margin alone when the most likely has a length scale at its
+                  lower bound); a warm optimum with such a length scale gets the kernel's default
+                  start as one more candidate. "likelihood": the most likely. On a launcher run
+                  (seed 3) the likelihood kept a spiky warm-started optimum of the perigee that
+                  predicted missed orbits as met, cycle after cycle (docs/optimizer.md, "Which
+                  optimum a GP uses"). Over launcher seeds 1-10 the median rose from 0.643 to 0.696
+                  of the reference front's HV and the worst seed from 0.0 (no feasible design in 300
+                  evaluations) to 0.415; the protocol's medians moved by 0.0002-0.057 both ways (OSY
+                  and bnh unchanged). The margin alone for a spiky most likely optimum lifted ZDT1's
+                  median from 0.9935 to 0.9946 and changed one launcher seed of 20
+                  (docs/optimizer.md, "A spiky optimum at the top of the likelihood")
     constraint_warp  "bilog" (default): each constraint's GP models sign(g) log(1 + |g|), and its
                   predictions are mapped back (``surrogate``); "none": g as it is. The sign, and so
                   the feasible boundary, is kept; designs far out are compressed. On welded_beam
